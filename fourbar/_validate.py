@@ -1,0 +1,40 @@
+"""Input checking shared by the public functions: clear errors that name the argument."""
+import numpy as np
+
+
+def array(value, name, tail=None, min_leading=None):
+    """``value`` as a finite float array whose trailing shape is ``tail``.
+
+    Raises ValueError naming ``name`` for a wrong shape or non-finite entries.
+    """
+    try:
+        arr = np.asarray(value, dtype=float)
+    except (TypeError, ValueError) as exc:
+        raise ValueError(f"{name} must be numeric, got {type(value).__name__}: {exc}") from None
+    if tail is not None:
+        tail = tuple(tail)
+        if arr.ndim < len(tail) or arr.shape[arr.ndim - len(tail):] != tail:
+            want = "(..., " + ", ".join(map(str, tail)) + ")" if tail else "a scalar"
+            raise ValueError(f"{name} must have shape {want}, got shape {arr.shape}")
+        if min_leading is not None and (arr.ndim != len(tail) + 1 or arr.shape[0] < min_leading):
+            raise ValueError(f"{name} must have shape (N, {', '.join(map(str, tail))}) with N >= "
+                             f"{min_leading}, got shape {arr.shape}")
+    if not np.all(np.isfinite(arr)):
+        bad = np.argwhere(~np.isfinite(arr))[:3].tolist()
+        raise ValueError(f"{name} must be finite; non-finite entries at indices {bad}")
+    return arr
+
+
+def positive(value, name, allow_array=True):
+    """``value`` as a float (or array) that must be finite and > 0."""
+    arr = array(value, name)
+    if not allow_array and arr.ndim:
+        raise ValueError(f"{name} must be a scalar, got shape {arr.shape}")
+    if np.any(arr <= 0):
+        raise ValueError(f"{name} must be positive, got {arr if arr.ndim else float(arr)}")
+    return arr if arr.ndim else float(arr)
+
+
+def point(value, name):
+    """A 2-vector (or array of them, shape (..., 2))."""
+    return array(value, name, tail=(2,))

@@ -1,0 +1,71 @@
+"""The non-linear program of section 6: objective 26 and constraints 18, 21, 25 over all poses.
+
+Each function takes the design vector ``X = (a0x, a0y, a1x, a1y, b0x, b0y, b1x, b1y)`` (shape
+(8,), or (..., 8) for many designs at once) and the displacement matrices ``D`` (N, 3, 3) of
+eq 3, and evaluates every pose in one vectorized call of the generated code
+(:mod:`fourbar._generated.motion`, :mod:`fourbar._generated.constraints`).
+"""
+import numpy as np
+
+from ._generated import constraints as _gc
+from ._generated import motion as _gm
+from .poses import d_entries
+
+__all__ = ["objective", "objective_gradient", "constant_length_residuals", "constraint_margins",
+           "constraint_jacobian", "CONSTRAINT_NAMES"]
+
+#: Names of the three constraints per pose, in the order of :func:`constraint_margins`.
+CONSTRAINT_NAMES = ("torque (eq 18)", "buckling (eq 21)", "deflection (eq 25)")
+
+
+def _split(X, D):
+    X = np.asarray(X, dtype=float)
+    D = np.asarray(D, dtype=float)
+    xs = tuple(X[..., None, i] for i in range(8))          # (..., 1) broadcasts against N poses
+    return xs, d_entries(D)
+
+
+def constant_length_residuals(X, D):
+    """(g_a, g_b) of eqs 1 and 2 for every pose: shape (..., N, 2)."""
+    xs, ds = _split(X, D)
+    return _gm.constant_length_residuals(*xs, *ds)
+
+
+def objective(X, D):
+    """Objective 26: ``sum_j g_a,j^2 + g_b,j^2`` (pose 1 contributes zero). Shape (...)."""
+    xs, ds = _split(X, D)
+    return _gm.objective_term(*xs, *ds).sum(axis=-1)
+
+
+def objective_gradient(X, D):
+    """Exact gradient of objective 26 with respect to X: shape (..., 8)."""
+    xs, ds = _split(X, D)
+    return _gm.objective_term_gradient(*xs, *ds).sum(axis=-2)
+
+
+def _params(load_case):
+    lc = load_case
+    return (lc.tau_max, lc.crank.E, lc.crank.second_moment, lc.delta_max, lc.follower.E,
+            lc.follower.second_moment)
+
+
+def constraint_margins(X, D, q, load_case):
+    """Margins of constraints 18, 21, 25 at every pose: shape (..., N, 3), feasible where >= 0.
+
+    ``q`` (N, 2) is the load point in each pose. The margins are ``1 - (T/tau_max)^2``,
+    ``1 - R_b L_f^2 / (pi^2 E_f I_f)`` (compression only: a follower in tension gets >= 1) and
+    ``1 - (delta/delta_max)^2`` with delta the crank-tip deflection of eq 22. Euler buckling only;
+    :mod:`fourbar.synthesis` adds Johnson's formula when the load case has a yield strength.
+    """
+    xs, ds = _split(X, D)
+    q = np.asarray(q, dtype=float)
+    f = load_case.force
+    return _gc.constraint_margins(*xs, *ds, q[:, 0], q[:, 1], f[0], f[1], *_params(load_case))
+
+
+def constraint_jacobian(X, D, q, load_case):
+    """Exact Jacobian of :func:`constraint_margins` with respect to X: shape (..., N, 3, 8)."""
+    xs, ds = _split(X, D)
+    q = np.asarray(q, dtype=float)
+    f = load_case.force
+    return _gc.constraint_margins_jacobian(*xs, *ds, q[:, 0], q[:, 1], f[0], f[1], *_params(load_case))

@@ -1,0 +1,114 @@
+"""Prescribed coupler poses and displacement matrices (the paper's eq 3).
+
+A pose set is an array ``points`` of shape (N, 3, 2): for pose j the coupler points p, q, r, each
+(x, y). The displacement matrix ``D_j = P_j inv(P_1)`` (eq 3, pose matrix ``P = [[px, qx, rx],
+[py, qy, ry], [1, 1, 1]]``) maps the first pose onto pose j. For exact data it is a rigid motion;
+for rounded data (the paper's four decimals) it is only affine, and :func:`rigid_displacements`
+gives the least-squares rigid fit instead (READING_NOTES, note 11).
+"""
+import numpy as np
+
+from ._validate import array
+
+__all__ = ["validate_points", "pose_matrices", "displacement_matrices", "rigid_displacements",
+           "rigidity_defect", "points_from_xytheta", "d_entries"]
+
+
+def validate_points(points, name="points", min_poses=1):
+    """Check a pose set: shape (N, 3, 2), finite, and p, q, r not collinear in any pose.
+
+    Returns it as a float array. Raises ValueError naming ``name`` otherwise.
+    """
+    pts = array(points, name, tail=(3, 2), min_leading=min_poses)
+    u = pts[:, 1] - pts[:, 0]
+    v = pts[:, 2] - pts[:, 0]
+    area2 = u[:, 0] * v[:, 1] - u[:, 1] * v[:, 0]
+    scale = np.maximum(np.einsum("ij,ij->i", u, u), np.einsum("ij,ij->i", v, v))
+    bad = np.flatnonzero(np.abs(area2) <= 1e-12 * np.maximum(scale, np.finfo(float).tiny))
+    if bad.size:
+        raise ValueError(f"{name}: p, q, r are collinear (or coincide) in pose(s) {(bad + 1).tolist()}, "
+                         "so the pose matrix of eq 3 is singular; give three non-collinear coupler points")
+    return pts
+
+
+def pose_matrices(points):
+    """Pose matrices ``P_j = [[px, qx, rx], [py, qy, ry], [1, 1, 1]]`` of eq 3, shape (N, 3, 3)."""
+    pts = validate_points(points)
+    P = np.ones((pts.shape[0], 3, 3))
+    P[:, :2, :] = np.swapaxes(pts, 1, 2)
+    return P
+
+
+def displacement_matrices(points):
+    """Displacement matrices of eq 3, ``D_j = P_j inv(P_1)``, for every pose (``D_1`` = identity).
+
+    Parameters
+    ----------
+    points : array_like, shape (N, 3, 2)
+        Coupler points p, q, r (x, y) of each pose.
+
+    Returns
+    -------
+    ndarray, shape (N, 3, 3)
+        Affine maps with last row (0, 0, 1); ``D_j @ [p1x, p1y, 1] = [pjx, pjy, 1]`` and likewise
+        for q and r.
+    """
+    P = pose_matrices(points)
+    D = np.linalg.solve(np.swapaxes(P[0], 0, 1)[None], np.swapaxes(P, 1, 2))   # (P1^T)^-1 Pj^T
+    D = np.swapaxes(D, 1, 2)
+    D[:, 2, :] = (0.0, 0.0, 1.0)
+    return D
+
+
+def rigid_displacements(points):
+    """Least-squares rigid motions (rotation + translation) taking pose 1's p, q, r to pose j's.
+
+    The Kabsch/Procrustes fit, a proper rotation (no reflection). Returns (N, 3, 3).
+    """
+    pts = validate_points(points)
+    c = pts.mean(axis=1)                               # (N, 2) centroids
+    X0 = pts[0] - c[0]
+    out = np.zeros((pts.shape[0], 3, 3))
+    for j in range(pts.shape[0]):
+        H = X0.T @ (pts[j] - c[j])
+        U, _, Vt = np.linalg.svd(H)
+        sgn = np.sign(np.linalg.det(Vt.T @ U.T)) or 1.0
+        R = Vt.T @ np.diag([1.0, sgn]) @ U.T
+        out[j, :2, :2] = R
+        out[j, :2, 2] = c[j] - R @ c[0]
+        out[j, 2, 2] = 1.0
+    return out
+
+
+def rigidity_defect(D):
+    """How far each displacement's 2x2 block is from a rotation: ``|B^T B - I|`` (Frobenius).
+
+    Zero for a rigid motion; for the paper's four-decimal poses it is not (READING_NOTES, note 11).
+    """
+    D = array(D, "D", tail=(3, 3))
+    B = D[..., :2, :2]
+    return np.linalg.norm(np.swapaxes(B, -1, -2) @ B - np.eye(2), axis=(-2, -1))
+
+
+def points_from_xytheta(x, y, theta, local_points=((0.0, 0.0), (1.0, 0.0), (0.0, 1.0))):
+    """Pose set from positions and orientations: each pose puts ``local_points`` (coupler frame)
+    at origin (x_j, y_j) rotated by theta_j (radians, counter-clockwise). Returns (N, 3, 2).
+    """
+    x = array(x, "x").reshape(-1)
+    y = array(y, "y").reshape(-1)
+    th = array(theta, "theta").reshape(-1)
+    if not (x.shape == y.shape == th.shape):
+        raise ValueError(f"x, y and theta must have the same length, got {x.size}, {y.size}, {th.size}")
+    loc = array(local_points, "local_points", tail=(2,))
+    if loc.shape != (3, 2):
+        raise ValueError(f"local_points must have shape (3, 2), got {loc.shape}")
+    c, s = np.cos(th), np.sin(th)
+    R = np.stack([np.stack([c, -s], -1), np.stack([s, c], -1)], -2)      # (N, 2, 2)
+    pts = np.einsum("nij,kj->nki", R, loc) + np.stack([x, y], -1)[:, None, :]
+    return validate_points(pts)
+
+
+def d_entries(D):
+    """The six free entries (d11, d12, d13, d21, d22, d23) of displacement matrices (..., 3, 3)."""
+    D = np.asarray(D, dtype=float)
+    return (D[..., 0, 0], D[..., 0, 1], D[..., 0, 2], D[..., 1, 0], D[..., 1, 1], D[..., 1, 2])

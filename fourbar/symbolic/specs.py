@@ -1,0 +1,122 @@
+"""What :mod:`fourbar.codegen` generates: each function's arguments, expressions and docstring.
+
+Arguments are listed explicitly and in order; the generator refuses an expression that uses a
+symbol that is not an argument.
+"""
+import sympy as sp
+
+from . import elasticity, motion, statics
+from .common import (DENTRIES, X, E_c, E_f, I_c, I_f, a1x, a1y, b1x, b1y, d11, d12, d13, d21, d22,
+                     d23, delta_max, fx, fy, qx, qy, tau_max)
+
+CONFIG = X + (qx, qy, fx, fy)
+PARAMS = (tau_max, E_c, I_c, delta_max, E_f, I_f)
+
+
+def _moved_pivots():
+    """Replace a1, b1 (first pose) by D a1, D b1 (pose j), simultaneously."""
+    return {a1x: d11 * a1x + d12 * a1y + d13, a1y: d21 * a1x + d22 * a1y + d23,
+            b1x: d11 * b1x + d12 * b1y + d13, b1y: d21 * b1x + d22 * b1y + d23}
+
+
+def motion_module():
+    g_a, g_b = motion.constant_length_residuals()
+    term = motion.objective_term()
+    args = X + DENTRIES
+    return {"file": "motion.py", "source": "fourbar/symbolic/motion.py",
+            "doc": "Constant-length residuals (eqs 1, 2) and objective-26 terms, per pose.",
+            "functions": [
+                sp_fn("constant_length_residuals", args, sp.Matrix([g_a, g_b]),
+                      "(g_a, g_b) of eqs 1 and 2 for one pose with displacement entries d11..d23; shape (..., 2)."),
+                sp_fn("constant_length_jacobian", args, motion.residual_jacobian(),
+                      "Jacobian of (g_a, g_b) with respect to X = (a0x, ..., b1y); shape (..., 2, 8)."),
+                sp_fn("objective_term", args, term,
+                      "One pose's term g_a^2 + g_b^2 of the objective, eq 26; shape (...)."),
+                sp_fn("objective_term_gradient", args, motion.objective_term_gradient(),
+                      "Exact gradient of one objective-26 term with respect to X; shape (..., 8)."),
+            ]}
+
+
+def statics_module():
+    out = statics.statics_outputs()
+    c = statics.configuration()
+    from .common import cross
+    vector = sp.Matrix([out[n] for n in ("k", "T", "R_b", "R_ax", "R_ay", "R_at")])
+    return {"file": "statics.py", "source": "fourbar/symbolic/statics.py",
+            "doc": "Statics of the loaded four-bar at one configuration (eqs 15, 17, 20, 23, 24), signed.",
+            "functions": [
+                sp_fn("lockup_cross", CONFIG[:8], cross(c["a1b1"], c["b0b1"]),
+                      "a1b1 x b0b1: zero at a lock-up configuration (a1, b1, b0 collinear), where eqs 15-17 are singular."),
+                sp_fn("static_loads", CONFIG, vector,
+                      "(k, T, R_b, R_ax, R_ay, R_at) at a configuration a0, a1, b0, b1 with force (fx, fy) at q;\n"
+                      "k = (F x a1q)/(a1b1 x b0b1) (eq 15), T = (k b0b1 + F) x a0a1 (eq 17, drive torque, CCW +),\n"
+                      "R_b = k |b0b1| (eq 20, compression +), R_a = k b0b1 + F (eq 23), R_at = R_a x a0a1/|a0a1| (eq 24).\n"
+                      "Shape (..., 6)."),
+            ]}
+
+
+def constraints_module():
+    c = elasticity.constraint_margins()
+    sub = _moved_pivots()
+    margins = sp.Matrix([c["c18"], c["c21"], c["c25"]]).xreplace(sub)
+    jac = margins.jacobian(sp.Matrix(X))
+    args = X + DENTRIES + (qx, qy, fx, fy) + PARAMS
+    return {"file": "constraints.py", "source": "fourbar/symbolic/elasticity.py (constraint_margins)",
+            "doc": "Margins of constraints 18, 21 and 25 at one pose (moving pivots moved by D), >= 0 feasible.",
+            "functions": [
+                sp_fn("constraint_margins", args, margins,
+                      "(c18, c21, c25) at one pose: 1 - (T/tau_max)^2, 1 - R_b L_f^2/(pi^2 E_f I_f),\n"
+                      "1 - (T L_c^2/(3 E_c I_c delta_max))^2, with a1, b1 moved to the pose by D and q the pose's q.\n"
+                      "Shape (..., 3)."),
+                sp_fn("constraint_margins_jacobian", args, jac,
+                      "Exact Jacobian of (c18, c21, c25) with respect to X; shape (..., 3, 8)."),
+            ]}
+
+
+def elastic_module():
+    sec = elasticity.round_section()
+    cant = elasticity.cantilever()
+    eul = elasticity.euler_buckling()
+    jon = elasticity.johnson()
+    E, I, A, L, P, d, sy = (elasticity.E, elasticity.I, elasticity.A, elasticity.L, elasticity.P,
+                            elasticity.d, elasticity.sigma_y)
+    return {"file": "elastic.py", "source": "fourbar/symbolic/elasticity.py",
+            "doc": "Section properties, cantilever deflection (eq 22), Euler (eq 19) and Johnson buckling.",
+            "functions": [
+                sp_fn("solid_round_area", (d,), sec["A"], "Area pi d^2/4 of a solid round section."),
+                sp_fn("solid_round_second_moment", (d,), sec["I"], "Second moment of area pi d^4/64 of a solid round section."),
+                sp_fn("cantilever_deflection", (P, L, E, I), cant["tip_deflection"],
+                      "Tip deflection P L^3/(3 E I) of a cantilever under a transverse tip load (eq 22)."),
+                sp_fn("cantilever_tip_slope", (P, L, E, I), cant["tip_slope"],
+                      "Tip slope P L^2/(2 E I) of a cantilever under a transverse tip load."),
+                sp_fn("euler_critical_load", (E, I, L), eul["P_cr"],
+                      "Euler critical load pi^2 E I / L^2 of a pinned-pinned column (eq 19)."),
+                sp_fn("johnson_critical_load", (E, I, A, L, sy), jon["P_cr"],
+                      "Johnson's critical load A (sigma_y - sigma_y^2 (L/r)^2/(4 pi^2 E)), r = sqrt(I/A)."),
+                sp_fn("johnson_slenderness_limit", (E, sy), jon["slenderness_limit"],
+                      "Slenderness L/r = pi sqrt(2 E / sigma_y) below which Johnson's formula applies."),
+            ]}
+
+
+def elements_module():
+    E, I, A, L = elasticity.E, elasticity.I, elasticity.A, elasticity.L
+    return {"file": "elements.py", "source": "fourbar/symbolic/elasticity.py (frame_element, axial_element, rotation)",
+            "doc": "Element stiffness matrices (eqs 6, 7) and the rotation M of eq 8 (use M.T @ k @ M).",
+            "functions": [
+                sp_fn("frame_element_local", (E, A, I, L), elasticity.frame_element()["k"],
+                      "Euler-Bernoulli frame element stiffness (eq 6), element axes, DOF (u1, v1, phi1, u2, v2, phi2); (..., 6, 6)."),
+                sp_fn("axial_element_local", (E, A, L), elasticity.axial_element()["k"],
+                      "Axial-only element stiffness (eq 7), element axes; (..., 6, 6)."),
+                sp_fn("element_rotation", (elasticity.theta,), elasticity.rotation(),
+                      "Rotation M of eq 8: u_local = M u_global; global stiffness M.T @ k @ M; (..., 6, 6)."),
+            ]}
+
+
+def sp_fn(name, args, output, doc):
+    from ..codegen import Function
+    return Function(name=name, args=tuple(args), output=output, doc=doc)
+
+
+def all_modules():
+    """Every generated module's specification, in a fixed order."""
+    return [motion_module(), statics_module(), constraints_module(), elastic_module(), elements_module()]
