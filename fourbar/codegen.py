@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import argparse
 import difflib
+import functools
 import sys
 from dataclasses import dataclass
 from pathlib import Path
@@ -104,7 +105,12 @@ def render_module(name: str, doc: str, source: str, functions: list[Function]) -
 
 
 def modules() -> dict[str, str]:
-    """Render every generated module: a mapping file name -> text."""
+    """Render every generated module: a mapping file name -> text (computed once per process)."""
+    return dict(_modules())
+
+
+@functools.lru_cache(maxsize=1)
+def _modules() -> tuple:
     from .symbolic import specs
     out = {}
     for mod in specs.all_modules():
@@ -112,7 +118,7 @@ def modules() -> dict[str, str]:
     out["__init__.py"] = ('# GENERATED FILE: do not edit by hand.\n'
                           '# Regenerate with: python -m fourbar.codegen\n'
                           '"""Generated NumPy code (see :mod:`fourbar.codegen`). Never edit by hand."""\n')
-    return out
+    return tuple(out.items())
 
 
 def write(directory: Path = GENERATED_DIR) -> list[Path]:

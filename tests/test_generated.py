@@ -1,0 +1,125 @@
+"""Generated NumPy code against sympy's lambdify, and every generated derivative against finite
+differences (relative error under 1e-6)."""
+import importlib
+
+import numpy as np
+import pytest
+import sympy as sp
+
+from fourbar import _generated
+from fourbar._generated import constraints, elastic, elements, motion, statics  # noqa: F401
+from fourbar.symbolic import specs
+
+RNG = np.random.default_rng(20260)
+
+
+def _all_functions():
+    for mod in specs.all_modules():
+        for fn in mod["functions"]:
+            yield mod["file"][:-3], fn
+
+
+FUNCTIONS = list(_all_functions())
+
+
+def _random_args(fn, n=7):
+    """Random inputs: coordinates ~ N(0, 3), positive parameters in [0.5, 3]."""
+    vals = []
+    for s in fn.args:
+        if s.is_positive:
+            vals.append(RNG.uniform(0.5, 3.0, n))
+        else:
+            vals.append(RNG.normal(0.0, 3.0, n))
+    return vals
+
+
+@pytest.mark.parametrize("modname,fn", FUNCTIONS, ids=[f"{m}.{f.name}" for m, f in FUNCTIONS])
+def test_generated_matches_lambdify(modname, fn):
+    gen = getattr(importlib.import_module(f"fourbar._generated.{modname}"), fn.name)
+    args = _random_args(fn)
+    out = gen(*args)
+    ref_f = sp.lambdify(fn.args, fn.output, modules="numpy")
+    for i in range(len(args[0])):
+        ref = np.asarray(ref_f(*[a[i] for a in args]), dtype=float)
+        got = out[i]
+        ref = ref.reshape(got.shape)
+        np.testing.assert_allclose(got, ref, rtol=1e-10, atol=1e-10 * (1 + np.abs(ref).max()))
+
+
+def test_broadcasting_over_leading_dimensions():
+    """All N poses in one call: arguments of shapes (4, 1) and (1, 5) give (4, 5, ...) outputs."""
+    fn = [f for m, f in FUNCTIONS if f.name == "objective_term_gradient"][0]
+    args = [RNG.normal(size=(4, 1)) if i < 8 else RNG.normal(size=(1, 5)) for i in range(len(fn.args))]
+    out = _generated.motion.objective_term_gradient(*args)
+    assert out.shape == (4, 5, 8)
+    one = _generated.motion.objective_term_gradient(*[np.broadcast_to(a, (4, 5))[2, 3] for a in args])
+    np.testing.assert_allclose(out[2, 3], one, rtol=1e-13)
+
+
+def _fd_jacobian(f, x, h=1e-6):
+    """Central differences of f (R^8 -> R^m) with a relative step."""
+    cols = []
+    for i in range(x.size):
+        step = h * max(1.0, abs(x[i]))
+        xp, xm = x.copy(), x.copy()
+        xp[i] += step
+        xm[i] -= step
+        cols.append((f(xp) - f(xm)) / (2 * step))
+    return np.stack(cols, axis=-1)
+
+
+def _rel_err(a, b):
+    return np.abs(a - b).max() / max(np.abs(b).max(), 1e-300)
+
+
+def _random_pose_args():
+    X = RNG.normal(0, 2, 8)
+    th = RNG.uniform(-1, 1)
+    d = (np.cos(th), -np.sin(th), RNG.normal(), np.sin(th), np.cos(th), RNG.normal())
+    return X, d
+
+
+@pytest.mark.parametrize("trial", range(20))
+def test_objective_gradient_and_residual_jacobian_vs_fd(trial):
+    X, d = _random_pose_args()
+    g = _generated.motion.objective_term_gradient(*X, *d)
+    fd = _fd_jacobian(lambda x: _generated.motion.objective_term(*x, *d), X)
+    assert _rel_err(g, fd) < 1e-6
+    J = _generated.motion.constant_length_jacobian(*X, *d)
+    fdJ = _fd_jacobian(lambda x: _generated.motion.constant_length_residuals(*x, *d), X)
+    assert _rel_err(J, fdJ) < 1e-6
+
+
+@pytest.mark.parametrize("trial", range(20))
+def test_constraint_jacobian_vs_fd(trial):
+    X, d = _random_pose_args()
+    q = RNG.normal(0, 2, 2)
+    params = (2200.0, 29e6, 0.0155, 0.013, 29e6, 6.07e-5)
+    f = lambda x: _generated.constraints.constraint_margins(*x, *d, *q, 0.0, -1000.0, *params)  # noqa: E731
+    J = _generated.constraints.constraint_margins_jacobian(*X, *d, *q, 0.0, -1000.0, *params)
+    fd = _fd_jacobian(f, X, h=1e-7)
+    for row in range(3):       # row-wise: the three margins have very different sizes
+        assert _rel_err(J[row], fd[row]) < 1e-6, row
+
+
+def test_wrapped_objective_gradient_vs_fd():
+    import fourbar
+    from fourbar.examples import paper_example
+    ex = paper_example()
+    D = fourbar.displacement_matrices(ex.points)
+    X = ex.design_vector()
+    g = fourbar.objective_gradient(X, D)
+    fd = _fd_jacobian(lambda x: np.atleast_1d(fourbar.objective(x, D)), X)[0]
+    assert _rel_err(g, fd) < 1e-6
+    J = fourbar.constraint_jacobian(X, D, ex.q, ex.load_case)
+    fdJ = _fd_jacobian(lambda x: fourbar.constraint_margins(x, D, ex.q, ex.load_case), X, h=1e-7)
+    for j in range(8):
+        for c in range(3):
+            assert _rel_err(J[j, c], fdJ[j, c]) < 1e-6, (j, c)
+
+
+def test_element_matrices_are_symmetric_and_rotation_orthogonal():
+    k = _generated.elements.frame_element_local(2.0, 3.0, 0.5, 1.7)
+    assert np.allclose(k, k.T)
+    M = _generated.elements.element_rotation(np.linspace(-3, 3, 11))
+    assert np.allclose(M @ np.swapaxes(M, -1, -2), np.eye(6))
