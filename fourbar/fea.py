@@ -1,0 +1,368 @@
+"""Linear-elastic deflection model of the loaded four-bar (paper eqs 4-8).
+
+Nodes ``a0, a1, q, b1, b0`` with three degrees of freedom each, ``(u, v, phi)``; ``F = K U``
+(eq 4). The crank ``a0-a1`` and the two coupler elements ``a1-q``, ``q-b1`` are Euler-Bernoulli
+frame elements (eq 6), the follower ``b0-b1`` is an axial-only element (eq 7). Element
+matrices are assembled as ``M.T @ k @ M`` with ``M`` the rotation of eq 8 (``u_local = M u_global``);
+the paper prints ``M k M^-1`` (eq 5), which rotates the element the wrong way, see
+:func:`transform_comparison` and READING_NOTES note 5. The matrices ``k`` and ``M`` are generated
+from the symbolic derivation (``fourbar/_generated/elements.py``); they are not retyped here.
+
+Supports: ``a0`` is clamped (``u, v, phi``: the drive holds the crank), ``b0`` is pinned
+(``u, v``). The follower is axial-only, so nothing gives stiffness to the rotation DOF of ``b0``;
+it is fixed as well (it is a spurious DOF, its "reaction" is always zero) so that ``K`` is not
+singular. The reported ``phi`` of ``b0`` is therefore 0.
+
+Joint models (READING_NOTES note 7):
+
+* ``"revolute"`` (default, the physical four-bar): crank and coupler have separate rotation DOFs
+  at ``a1`` (a pin; 16 DOFs). At ``b1`` the axial follower takes no moment anyway, so the
+  coupler's rotation there is its own. The structure is then statically determinate: the forces
+  equal the rigid-body statics (:func:`fourbar.statics.static_loads`, eqs 15-24) whatever the
+  stiffnesses, and the crank is a cantilever loaded at its tip (eq 22).
+* ``"paper"``: the paper's literal 15x15 model; crank and coupler share the rotation at ``a1``
+  (a welded joint). The joint then carries a moment and the forces differ from the statics.
+
+The model is linear (small deflections, equilibrium in the undeformed configuration). Units: any
+consistent set. All point arguments broadcast over leading (pose) dimensions.
+
+Singularity and precision: zero-length links and coincident nodes are refused by name; the
+revolute model is a mechanism at a lock-up (a1, b1, b0 collinear) and is refused there (the
+welded paper model is not singular at a lock-up). Any other singular K (e.g. a missing support in
+:func:`solve`) is detected from the eigenvalues of the Jacobi-scaled free block, never returned
+as inf/NaN. The near-rigid coupler makes K ill-conditioned (``rcond`` ~ 1e-10 for the default
+factor 1e6): forces are accurate to about ``eps / rcond * |F|``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from fourbar._generated.elements import axial_element_local, element_rotation, frame_element_local
+from fourbar.elastic import solid_round_area, solid_round_second_moment
+
+__all__ = ["JOINT_MODELS", "Deflection", "section_properties", "element_stiffness", "assemble",
+           "solve", "mechanism_stiffness", "deflect", "deflect_poses", "transform_comparison"]
+
+JOINT_MODELS = ("revolute", "paper")
+NODES = ("a0", "a1", "q", "b1", "b0")
+RCOND_LIMIT = 1e-14     # min/max eigenvalue of the Jacobi-scaled K_ff below which K is singular
+LENGTH_RTOL = 1e-9      # a link shorter than this times the mechanism size counts as zero length
+LOCKUP_SIN = 1e-9       # |sin| of the angle between a1b1 and b0b1 below which a1, b1, b0 are collinear
+
+
+def _cross(u, v):
+    return u[..., 0] * v[..., 1] - u[..., 1] * v[..., 0]
+
+
+def _perp(u):
+    return np.stack([-u[..., 1], u[..., 0]], axis=-1)
+
+
+def section_properties(section):
+    """``(E, A, I)`` of a solid round section given as an object with ``.E`` and ``.diameter``
+    or as a plain ``(E, diameter)`` tuple."""
+    if hasattr(section, "E") and hasattr(section, "diameter"):
+        E, d = section.E, section.diameter
+    else:
+        try:
+            E, d = section
+        except (TypeError, ValueError):
+            raise ValueError(f"section must have .E and .diameter or be an (E, diameter) pair, "
+                             f"got {section!r}") from None
+    E, d = float(E), float(d)
+    if not (np.isfinite(E) and np.isfinite(d) and E > 0 and d > 0):
+        raise ValueError(f"section needs finite positive E and diameter, got E={E}, d={d}")
+    return E, float(solid_round_area(d)), float(solid_round_second_moment(d))
+
+
+def element_stiffness(p1, p2, E, A, I=None, name="element"):
+    """Global stiffness ``M.T @ k @ M`` (..., 6, 6) of the element ``p1 -> p2``; DOF order
+    ``(u1, v1, phi1, u2, v2, phi2)`` in global axes. A frame element (eq 6) when ``I`` is given,
+    an axial-only element (eq 7) when ``I is None``. Raises ValueError on zero length."""
+    d = np.asarray(p2, float) - np.asarray(p1, float)
+    L = np.hypot(d[..., 0], d[..., 1])
+    if not np.all(np.isfinite(L)) or np.any(L <= 0):
+        raise ValueError(f"{name} has zero length (coincident nodes) or non-finite coordinates")
+    k = axial_element_local(E, A, L) if I is None else frame_element_local(E, A, I, L)
+    M = element_rotation(np.arctan2(d[..., 1], d[..., 0]))
+    return np.swapaxes(M, -1, -2) @ k @ M
+
+
+def assemble(n_dof, elements):
+    """Sum element matrices into a global (..., n_dof, n_dof) K.
+
+    ``elements`` is an iterable of ``(dofs, ke)``: six global DOF indices and a (..., 6, 6) matrix.
+    """
+    elements = [(np.asarray(dofs), np.asarray(ke)) for dofs, ke in elements]
+    batch = np.broadcast_shapes(*(ke.shape[:-2] for _, ke in elements))
+    K = np.zeros(batch + (n_dof, n_dof))
+    for dofs, ke in elements:
+        K[..., dofs[:, None], dofs[None, :]] += ke
+    return K
+
+
+def _where(batch_index):
+    idx = ", ".join(str(int(i)) for i in batch_index)
+    return f" (pose {idx})" if idx else ""
+
+
+def solve(K, f, fixed, labels=None, hint=""):
+    """Solve ``K U = f`` with ``U = 0`` at the ``fixed`` DOFs (index list or boolean mask).
+
+    Returns ``(U, R, rcond)``: displacements, reactions ``R = K U - f`` (zero at free DOFs) and
+    the reciprocal condition number of the Jacobi-scaled free block (smallest / largest
+    eigenvalue). Raises ValueError, naming the DOFs of the zero-stiffness mode, when the free
+    block is singular (a missing support, a mechanism, a zero-stiffness DOF).
+    """
+    K, f = np.asarray(K, float), np.asarray(f, float)
+    n = K.shape[-1]
+    labels = list(labels) if labels is not None else [f"dof{i}" for i in range(n)]
+    mask = np.zeros(n, bool)
+    mask[fixed] = True
+    free = np.flatnonzero(~mask)
+    batch = np.broadcast_shapes(K.shape[:-2], f.shape[:-1])
+    K, f = np.broadcast_to(K, batch + (n, n)), np.broadcast_to(f, batch + (n,))
+    if not (np.all(np.isfinite(K)) and np.all(np.isfinite(f))):
+        raise ValueError("stiffness matrix or load vector is not finite")
+    Kff = K[..., free[:, None], free[None, :]]
+    diag = np.diagonal(Kff, axis1=-2, axis2=-1)
+    dead = diag <= RCOND_LIMIT * np.max(np.abs(Kff), axis=(-2, -1), keepdims=True)[..., 0]
+    if np.any(dead):
+        idx = np.argwhere(dead)[0]
+        raise ValueError(f"singular stiffness matrix{_where(tuple(idx[:-1]))}: DOF "
+                         f"{labels[free[idx[-1]]]} has no stiffness (unsupported?){hint}")
+    s = 1.0 / np.sqrt(diag)
+    w, V = np.linalg.eigh(Kff * s[..., :, None] * s[..., None, :])
+    rcond = w[..., 0] / w[..., -1]
+    if np.any(~(rcond > RCOND_LIMIT)):
+        b = tuple(np.argwhere(np.atleast_1d(~(rcond > RCOND_LIMIT)))[0]) if batch else ()
+        mode = np.abs(V[b][:, 0] * s[b])
+        mode = mode / mode.max()
+        names = ", ".join(labels[free[i]] for i in np.flatnonzero(mode > 0.1))
+        rc = float(rcond[b])
+        what = ("singular stiffness matrix" if rc < 1e-15 else "ill-conditioned stiffness matrix "
+                "(near a lock-up, or reduce coupler_stiffness_factor)")
+        raise ValueError(f"{what}{_where(b)}: zero-stiffness mode in DOFs {names} (reciprocal "
+                         f"condition {rc:.1e}); a missing support, a mechanism or a zero-length "
+                         f"element?{hint}")
+    U = np.zeros(batch + (n,))
+    U[..., free] = np.linalg.solve(Kff, f[..., free, None])[..., 0]
+    R = np.einsum("...ij,...j->...i", K, U) - f
+    R[..., free] = 0.0
+    return U, R, rcond
+
+
+def mechanism_stiffness(a0, a1, b0, b1, q, crank, follower, joint_model="revolute",
+                        coupler_stiffness_factor=1e6):
+    """Unsupported global stiffness of the four-bar.
+
+    Returns ``(K, labels, fixed, element_data)``: K (..., n, n) with n = 15 (``"paper"``) or 16
+    (``"revolute"``, extra DOF ``a1.phi_coupler``), the DOF labels, the DOFs fixed by the supports
+    (a0: u, v, phi; b0: u, v and its stiffness-free phi) and ``{name: (dofs, ke)}`` per element.
+    """
+    if joint_model not in JOINT_MODELS:
+        raise ValueError(f"joint_model must be one of {JOINT_MODELS}, got {joint_model!r}")
+    if not (np.isfinite(coupler_stiffness_factor) and coupler_stiffness_factor > 0):
+        raise ValueError("coupler_stiffness_factor must be finite and positive")
+    P = dict(zip(NODES, np.broadcast_arrays(*(np.asarray(p, float) for p in (a0, a1, q, b1, b0)))))
+    if P["a0"].shape[-1:] != (2,):
+        raise ValueError("points must have shape (..., 2)")
+    if not all(np.all(np.isfinite(p)) for p in P.values()):
+        raise ValueError("points must be finite")
+    links = {"crank a0-a1": ("a0", "a1"), "coupler a1-q": ("a1", "q"),
+             "coupler q-b1": ("q", "b1"), "coupler a1-b1": ("a1", "b1"),
+             "follower b0-b1": ("b0", "b1"), "ground a0-b0": ("a0", "b0")}
+    lengths = {k: np.hypot(*np.moveaxis(P[j] - P[i], -1, 0)) for k, (i, j) in links.items()}
+    size = np.max(np.stack(list(lengths.values())), axis=0)
+    for name, L in lengths.items():
+        if np.any(~(L > LENGTH_RTOL * size)):
+            raise ValueError(f"{name} has zero length (coincident nodes)")
+    Ec, Ac, Ic = section_properties(crank)
+    Ef, Af, _ = section_properties(follower)
+    labels = [f"{n}.{c}" for n in NODES for c in ("u", "v", "phi")]
+    node = {n: 3 * i for i, n in enumerate(NODES)}
+    a1c = node["a1"] + 2          # rotation DOF of the coupler at a1
+    if joint_model == "revolute":
+        labels[node["a1"] + 2] = "a1.phi_crank"
+        labels.append("a1.phi_coupler")
+        a1c = 15
+
+    def dofs(i, j, phi_i=None):
+        di = [node[i], node[i] + 1, node[i] + 2 if phi_i is None else phi_i]
+        return np.array(di + [node[j], node[j] + 1, node[j] + 2])
+
+    Eq = coupler_stiffness_factor * Ec
+    elements = {
+        "crank": (dofs("a0", "a1"), element_stiffness(P["a0"], P["a1"], Ec, Ac, Ic, "crank a0-a1")),
+        "coupler a1-q": (dofs("a1", "q", a1c),
+                         element_stiffness(P["a1"], P["q"], Eq, Ac, Ic, "coupler a1-q")),
+        "coupler q-b1": (dofs("q", "b1"),
+                         element_stiffness(P["q"], P["b1"], Eq, Ac, Ic, "coupler q-b1")),
+        "follower": (dofs("b0", "b1"),
+                     element_stiffness(P["b0"], P["b1"], Ef, Af, None, "follower b0-b1")),
+    }
+    K = assemble(len(labels), elements.values())
+    fixed = [node["a0"], node["a0"] + 1, node["a0"] + 2, node["b0"], node["b0"] + 1, node["b0"] + 2]
+    return K, tuple(labels), fixed, elements
+
+
+@dataclass(frozen=True, eq=False)
+class Deflection:
+    """Result of :func:`deflect`. Arrays carry the leading (pose) dimensions of the inputs.
+
+    ``nodes``: node -> (u, v, phi) (``"a1"`` carries the crank's rotation, ``"a1_coupler"`` the
+    coupler's; they coincide for the paper model). ``reactions``: ``"a0"``/``"b0"`` -> (Rx, Ry, M),
+    the forces the supports apply. ``follower_force``: axial force, positive = compression.
+    ``drive_moment``: reaction moment at a0 = the torque the drive applies to the crank (CCW +).
+    ``crank_tip_load``: force on the crank at a1; ``crank_transverse_load``: its eq-24 component
+    ``R_a x a0a1/|a0a1|``. ``crank_tip_deflection``: displacement of a1 along the crank's CCW normal
+    ``perp(a0a1)/|a0a1|`` (positive = tip moves CCW about a0). Coupler rigid-body motion, least
+    squares over the translations of its nodes a1, q, b1: ``u(x) = coupler_translation +
+    coupler_rotation * perp(x - coupler_center)``; ``coupler_fit_residual`` is the RMS distortion.
+    ``coupler_points``: the given points moved by that (linearized, small-rotation) motion, so
+    that the coupler nodes move by their nodal displacements; the O(rotation^2) stretch this
+    implies is beyond the accuracy of the linear model. None when no points were given.
+    ``K`` (unsupported), ``U``, ``dof_labels``; ``rcond``: reciprocal condition number of the
+    Jacobi-scaled supported K. The stiff coupler makes K ill-conditioned: forces (reactions,
+    follower force, drive moment) are accurate to about ``eps / rcond * |F|`` (~1e-7 |F| for the
+    default factor 1e6; a factor of 1e3 already makes the coupler rigid to 1e-3 and gains three
+    digits).
+    """
+
+    joint_model: str
+    coupler_stiffness_factor: float
+    nodes: dict
+    reactions: dict
+    follower_force: np.ndarray
+    drive_moment: np.ndarray
+    crank_tip_load: np.ndarray
+    crank_transverse_load: np.ndarray
+    crank_tip_deflection: np.ndarray
+    crank_tip_deflection_magnitude: np.ndarray
+    coupler_rotation: np.ndarray
+    coupler_translation: np.ndarray
+    coupler_center: np.ndarray
+    coupler_fit_residual: np.ndarray
+    coupler_points: np.ndarray | None
+    K: np.ndarray
+    U: np.ndarray
+    dof_labels: tuple
+    rcond: np.ndarray
+
+
+def deflect(a0, a1, b0, b1, q, force, crank, follower, coupler_points=None,
+            joint_model="revolute", coupler_stiffness_factor=1e6):
+    """Deflections of the four-bar ``a0, a1, b1, b0`` under ``force`` at coupler node ``q``.
+
+    ``crank``/``follower``: solid round sections (``.E`` and ``.diameter``, or ``(E, d)``).
+    ``coupler_points``: optional (..., k, 2) points on the coupler (e.g. p, q, r) to be moved.
+    Raises ValueError on zero-length links, coincident nodes, a lock-up (a1, b1, b0 collinear,
+    revolute model) or any other singular stiffness matrix.
+    """
+    a0, a1, b0, b1, q, force = np.broadcast_arrays(
+        *(np.asarray(x, float) for x in (a0, a1, b0, b1, q, force)))
+    K, labels, fixed, elements = mechanism_stiffness(a0, a1, b0, b1, q, crank, follower,
+                                                      joint_model, coupler_stiffness_factor)
+    if joint_model == "revolute":
+        a1b1, b0b1 = b1 - a1, b1 - b0
+        sin = _cross(a1b1, b0b1) / (np.linalg.norm(a1b1, axis=-1) * np.linalg.norm(b0b1, axis=-1))
+        locked = ~(np.abs(sin) >= LOCKUP_SIN)
+        if np.any(locked):
+            where = _where(np.argwhere(np.atleast_1d(locked))[0]) if sin.ndim else ""
+            raise ValueError(f"singular stiffness matrix{where}: lock-up, a1, b1 and b0 are "
+                             "collinear (the follower cannot resist the coupler's rotation about a1)")
+    n = K.shape[-1]
+    f = np.zeros(K.shape[:-1])
+    f[..., 6:8] = force
+    U, R, rcond = solve(K, f, fixed, labels, hint=f" [{joint_model} joint model]")
+
+    nodes = {name: U[..., 3 * i:3 * i + 3] for i, name in enumerate(NODES)}
+    nodes["a1_coupler"] = U[..., [3, 4, 15]] if n == 16 else nodes["a1"]
+    reactions = {"a0": R[..., 0:3], "b0": R[..., 12:15]}
+
+    def end_forces(name):            # forces applied to the element's nodes, global axes
+        dofs, ke = elements[name]
+        return np.einsum("...ij,...j->...i", ke, U[..., dofs])
+
+    e_f = (b1 - b0) / np.hypot(*np.moveaxis(b1 - b0, -1, 0))[..., None]
+    follower_force = -np.sum(end_forces("follower")[..., 3:5] * e_f, axis=-1)
+    L_c = np.hypot(*np.moveaxis(a1 - a0, -1, 0))
+    e_c = (a1 - a0) / L_c[..., None]
+    tip_load = end_forces("crank")[..., 3:5]
+    tip_defl = np.sum((U[..., 3:5] - U[..., 0:2]) * _perp(e_c), axis=-1)
+
+    X = np.stack([a1, q, b1], axis=-2)                              # coupler nodes
+    D = np.stack([nodes["a1_coupler"][..., :2], nodes["q"][..., :2], nodes["b1"][..., :2]], axis=-2)
+    c = X.mean(axis=-2)
+    r = X - c[..., None, :]
+    t = D.mean(axis=-2)
+    w = np.sum(_cross(r, D), axis=-1) / np.sum(r * r, axis=(-2, -1))
+    resid = D - t[..., None, :] - w[..., None, None] * _perp(r)
+    resid = np.sqrt(np.mean(np.sum(resid ** 2, axis=-1), axis=-1))
+    moved = None
+    if coupler_points is not None:
+        pts = np.asarray(coupler_points, float)
+        if pts.ndim < 2 or pts.shape[-1] != 2:
+            raise ValueError("coupler_points must have shape (..., k, 2)")
+        moved = pts + t[..., None, :] + w[..., None, None] * _perp(pts - c[..., None, :])
+    return Deflection(
+        joint_model=joint_model, coupler_stiffness_factor=float(coupler_stiffness_factor),
+        nodes=nodes, reactions=reactions, follower_force=follower_force,
+        drive_moment=R[..., 2], crank_tip_load=tip_load,
+        crank_transverse_load=_cross(tip_load, e_c), crank_tip_deflection=tip_defl,
+        crank_tip_deflection_magnitude=np.abs(tip_defl), coupler_rotation=w,
+        coupler_translation=t, coupler_center=c, coupler_fit_residual=resid,
+        coupler_points=moved, K=K, U=U, dof_labels=labels, rcond=rcond)
+
+
+def deflect_poses(a0, a1, b0, b1, q, force, crank, follower, coupler_points=None,
+                  joint_model="revolute", coupler_stiffness_factor=1e6):
+    """:func:`deflect` for N poses at once: ``a1, b1, q`` (and optionally ``coupler_points``
+    (N, k, 2)) per pose, shape (N, 2); ``a0, b0, force`` broadcast. Returns a list of N
+    single-pose :class:`Deflection` (one vectorized solve; a singular pose is named by index)."""
+    a1 = np.asarray(a1, float)
+    if a1.ndim != 2:
+        raise ValueError("deflect_poses expects a1 of shape (N, 2)")
+    res = deflect(a0, a1, b0, b1, q, force, crank, follower, coupler_points, joint_model,
+                  coupler_stiffness_factor)
+    out = []
+    for i in range(a1.shape[0]):
+        kw = {}
+        for name in Deflection.__dataclass_fields__:
+            v = getattr(res, name)
+            if isinstance(v, dict):
+                v = {k: x[i] for k, x in v.items()}
+            elif isinstance(v, np.ndarray):
+                v = v[i]
+            kw[name] = v
+        out.append(Deflection(**kw))
+    return out
+
+
+def transform_comparison(theta, k=None):
+    """Compare, for one element at angle ``theta``, the paper's eq 5 ``M k M^-1`` with the
+    standard ``M.T k M`` (READING_NOTES note 5).
+
+    ``M`` (eq 8) maps global to local displacements, ``u_local = M u_global`` (its rows are the
+    element axes in global components). The strain energy ``1/2 u_l.T k u_l = 1/2 u_g.T (M.T k M)
+    u_g``, so the global stiffness is ``M.T k M``. Since ``M`` is a rotation, ``M^-1 = M.T`` and
+    the paper's ``M k M^-1 = M k M.T = M(-theta).T k M(-theta)``: the stiffness of the element
+    rotated to ``-theta`` (mirrored about the x axis). The two agree only for ``theta = 0`` or
+    ``pi`` (and for an axial element also ``+-pi/2``); otherwise an inclined bar would resist
+    motion along the wrong direction.
+
+    ``k`` defaults to a unit frame element (E = A = I = L = 1). Returns a dict with ``M``, ``k``,
+    ``paper``, ``standard``, ``paper_is_standard_at_minus_theta`` and ``max_abs_difference``.
+    """
+    M = element_rotation(np.asarray(theta, float))
+    k = frame_element_local(1.0, 1.0, 1.0, 1.0) if k is None else np.asarray(k, float)
+    paper = M @ k @ np.linalg.inv(M)
+    standard = np.swapaxes(M, -1, -2) @ k @ M
+    Mm = element_rotation(-np.asarray(theta, float))
+    mirrored = np.swapaxes(Mm, -1, -2) @ k @ Mm
+    return {"M": M, "k": k, "paper": paper, "standard": standard,
+            "paper_is_standard_at_minus_theta": bool(np.allclose(paper, mirrored)),
+            "max_abs_difference": float(np.max(np.abs(paper - standard)))}
