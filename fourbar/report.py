@@ -222,6 +222,8 @@ def reproduce(pose_scale=12.0, include_synthesis=True, integrated_starts=None):
     mrows.append(_row("branch / order defects at the prescribed poses", None, ", ".join(m["defects"]) or "none",
                       "FourBar.crank_angles"))
     report["mechanism"] = mrows
+    report["mechanisms"] = {"paper": {"a0": a0c.tolist(), "a1": mech["a1"].tolist(), "b0": mech["b0"].tolist(),
+                                      "b1": b1c.tolist()}}
     report["table2"] = _table2(ex, m)
     report["table3"] = _table3(ex, m)
     report["crank_angles"] = [
