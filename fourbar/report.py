@@ -185,6 +185,7 @@ def reproduce(pose_scale=12.0, include_synthesis=True, integrated_starts=None):
     reading.append(_row("first crank angle: plain CCW angle of a0->a1 (deg)", P["crank_angles"][0], th1,
                         "note 4: the usual convention does not give the printed angle"))
     # pose scale: which reading of Table 1/3 fits the mechanism
+    objectives = {}
     for scale in (1.0, 12.0):
         exs = paper_example(scale)
         Ds = displacement_matrices(exs.points)
@@ -192,8 +193,7 @@ def reproduce(pose_scale=12.0, include_synthesis=True, integrated_starts=None):
         fbs = FourBar(a0c, mech["a1"], mech["b0"], b1c, coupler_points=exs.points[0])
         pts_at = fbs.assemble(np.radians(paper_angle_to_ccw(P["crank_angles"]))).points
         err3 = np.linalg.norm(pts_at - exs.table3, axis=-1).max()
-        reading.append(_row(f"pose scale {scale:g}: objective 26 of the paper's mechanism", None,
-                            objective(X, Ds), "note 1: smaller is a better fit of the prescribed poses", 3))
+        objectives[f"paper_mechanism_pose_scale_{scale:g}"] = float(objective(X, Ds))
         reading.append(_row(f"pose scale {scale:g}: max distance, rigid mechanism at the printed angles vs Table 3 (in)",
                             None, err3, "note 1: x12 (feet -> inches) makes Table 3 consistent with the mechanism", 4))
     D = displacement_matrices(ex.points)
@@ -217,13 +217,13 @@ def reproduce(pose_scale=12.0, include_synthesis=True, integrated_starts=None):
     L_for = np.sqrt(np.pi**2 * ex.load_case.follower.E * ex.load_case.follower.second_moment / P["P_cr"])
     mrows.append(_row("follower length that would give the printed P_cr (in)", L["follower"], L_for,
                       "note 9: the printed value matches no stated length", 4))
-    mrows.append(_row("objective 26 of the paper's mechanism", None, m["objective_26"],
-                      "note 10: compare with the best of the package's sweep", 3))
     mrows.append(_row("branch / order defects at the prescribed poses", None, ", ".join(m["defects"]) or "none",
                       "FourBar.crank_angles"))
     report["mechanism"] = mrows
     report["mechanisms"] = {"paper": {"a0": a0c.tolist(), "a1": mech["a1"].tolist(), "b0": mech["b0"].tolist(),
-                                      "b1": b1c.tolist()}}
+                                      "b1": b1c.tolist(), "objective_26": m["objective_26"]}}
+    objectives["paper_mechanism"] = m["objective_26"]
+    report["objective_26"] = objectives
     report["table2"] = _table2(ex, m)
     report["table3"] = _table3(ex, m)
     report["crank_angles"] = [
@@ -234,7 +234,11 @@ def reproduce(pose_scale=12.0, include_synthesis=True, integrated_starts=None):
     report["timings"] = {"analysis_s": time.perf_counter() - t0}
     if include_synthesis:
         from . import report_synthesis
-        report.update(report_synthesis.sections(ex, m, integrated_starts=integrated_starts))
+        extra = report_synthesis.sections(ex, m, integrated_starts=integrated_starts)
+        report["objective_26"].update(extra.pop("objective_26"))
+        report["mechanisms"].update(extra.pop("mechanisms"))
+        report["timings"].update(extra.pop("timings"))
+        report.update(extra)
         report["timings"]["total_s"] = time.perf_counter() - t0
     return report
 
@@ -262,7 +266,7 @@ def render_text(report):
               "table2": "Table 2: crank torque, crank deflection, follower load per pose",
               "table3": "Table 3: coupler poses with elastic links", "crank_angles": "Crank angles",
               "synthesis": "Synthesis: the paper's sweep", "selection": "Selection (section 7)",
-              "integrated": "Integrated synthesis (beyond the paper)"}
+              "beyond_paper": "Integrated synthesis (beyond the paper)"}
     for key, title in titles.items():
         if key not in report:
             continue
@@ -276,6 +280,18 @@ def render_text(report):
                 lines.append(f"    diff:    {_fmt(r['difference'], d)}")
             lines.append(f"    reason:  {r['reason']}")
         lines.append("")
+    lines += ["== Objective 26 (sum over poses 2..N of g_a^2 + g_b^2, in^4) ==", ""]
+    for k, v in report.get("objective_26", {}).items():
+        if isinstance(v, dict):      # the whole sweep: summarised here, listed in the JSON
+            f = np.asarray(v["objective_26"], float)
+            lines.append(f"* {k}: {f.size} points, objective 26 from {np.nanmin(f):.4f} to {np.nanmax(f):.4f} "
+                         "(every value in the JSON)")
+        else:
+            lines.append(f"* {k.replace('_', ' ')}: {_fmt(v, 4)}")
+    lines.append("")
+    for k, m in report.get("mechanisms", {}).items():
+        lines.append(f"mechanism '{k}': " + ", ".join(f"{n} = ({m[n][0]:.4f}, {m[n][1]:.4f})" for n in ("a0", "a1", "b0", "b1")))
+    lines.append("")
     t = report.get("timings", {})
     lines.append("timings: " + ", ".join(f"{k} {v:.2f} s" for k, v in t.items()))
     return "\n".join(lines)

@@ -1,0 +1,413 @@
+"""Integrated synthesis (beyond the paper): the selection conditions inside the optimization.
+
+The paper (sections 6-8) first sweeps one coordinate, solving the program of eq 26 with
+constraints 18, 21, 25, and only afterwards *selects* among the solutions by Grashof type,
+transmission angle and perimeter. Here the selection conditions are smooth inequalities of the
+same program, so that one multi-start SLSQP returns a mechanism that meets all of them:
+
+- eqs 18, 21, 25 at every pose (:func:`fourbar.objective.constraint_margins`, exact Jacobian);
+- crank-rocker Grashof conditions on the link lengths r (crank), c, f, g: the crank shorter than
+  each other link, and ``r + l <= (sum of the other two)`` for l = c, f, g in turn;
+- the transmission angle within ``[mu_min, mu_max]`` over the whole rotation, at the two dead
+  centres ``d = |g - r|`` and ``g + r`` (:func:`fourbar.kinematics.transmission_angle_from_diagonal`);
+- branch consistency: ``s (b0 - a1_j) x (b1_j - a1_j) / (|.| |.|) >= margin`` at every pose j, with
+  ``a1_j = D_j a1``, ``b1_j = D_j b1`` and s the branch of the start (the sign
+  :meth:`fourbar.kinematics.FourBar.crank_angles` uses);
+- order (optional): from each pose to the next the crank angle of ``D_j a1`` about ``a0`` turns
+  the same way by less than half a turn, and by less than a full turn in all.
+
+The extra constraints have no generated derivatives yet; their Jacobian is a batched central
+difference (one vectorized evaluation of all 17 points). Every result is re-checked
+independently with :class:`fourbar.kinematics.FourBar`. :func:`pose_error` measures how closely
+a mechanism actually reaches the prescribed poses, with rigid and (via :func:`fourbar.fea.deflect`)
+elastic links. Units: any consistent set.
+"""
+import warnings
+from dataclasses import dataclass
+from types import SimpleNamespace
+
+import numpy as np
+from scipy.optimize import minimize
+from scipy.stats import qmc
+
+from .kinematics import FourBar, transmission_angle_from_diagonal
+from .objective import CONSTRAINT_NAMES, constraint_jacobian, constraint_margins, objective, objective_gradient
+from .poses import displacement_matrices, rigid_displacements, validate_points
+
+try:
+    from .fea import deflect as _deflect
+except ImportError:                                  # pragma: no cover - fea is optional here
+    _deflect = None
+
+__all__ = ["PoseError", "IntegratedResult", "pose_error", "integrated_synthesis", "FEASIBILITY_TOL"]
+
+#: A start is feasible when every margin is >= -FEASIBILITY_TOL.
+FEASIBILITY_TOL = 1e-8
+_GRASHOF_NAMES = ("grashof: crank < coupler", "grashof: crank < follower", "grashof: crank < ground",
+                  "grashof: crank + coupler <= follower + ground", "grashof: crank + follower <= coupler + ground",
+                  "grashof: crank + ground <= coupler + follower")
+_LOCKED = -1e6
+
+
+def _hom(p):
+    return np.concatenate([p, np.ones(p.shape[:-1] + (1,))], -1)
+
+
+def _cross(u, v):
+    return u[..., 0] * v[..., 1] - u[..., 1] * v[..., 0]
+
+
+def _norm(u):
+    return np.hypot(u[..., 0], u[..., 1])
+
+
+@dataclass(frozen=True, eq=False)
+class PoseError:
+    """How closely a mechanism reaches prescribed poses (:func:`pose_error`); N poses.
+
+    ``theta`` (N,): crank angles (rad, CCW of ``a1 - a0`` from +x) of the closest poses reached on
+    ``branch`` (the first pose's branch); ``points`` (N, 3, 2): the coupler points p, q, r there;
+    ``distance`` (N, 3): their distances from the prescribed points; ``max_distance`` (N,);
+    ``rotation_error`` (N,): signed rotation (deg) of the least-squares rigid fit taking the
+    prescribed points to those reached. ``elastic_*``: the same with the coupler points moved
+    by :func:`fourbar.fea.deflect` at each reached configuration (same crank angles); None
+    without a load case, and ``elastic_note`` says why when the model could not be evaluated.
+    """
+    theta: np.ndarray
+    branch: int
+    points: np.ndarray
+    distance: np.ndarray
+    max_distance: np.ndarray
+    rotation_error: np.ndarray
+    elastic_points: np.ndarray = None
+    elastic_distance: np.ndarray = None
+    elastic_max_distance: np.ndarray = None
+    elastic_rotation_error: np.ndarray = None
+    elastic_note: str = ""
+
+    @property
+    def worst(self):
+        """Largest point distance over all poses (rigid links)."""
+        return float(np.max(self.max_distance))
+
+    @property
+    def worst_elastic(self):
+        """Largest point distance over all poses with elastic links (None without)."""
+        return None if self.elastic_max_distance is None else float(np.max(self.elastic_max_distance))
+
+
+@dataclass(frozen=True, eq=False)
+class IntegratedResult:
+    """Outcome of :func:`integrated_synthesis`.
+
+    ``mechanism``: dict a0, a1, b0, b1; ``x`` (8,); ``objective``: eq 26; ``margins``: dict
+    constraint name -> margin(s), >= 0 feasible (per-pose arrays for eqs 18/21/25, branch and
+    order); ``success``: a feasible start was found *and* the independent check passed;
+    ``n_starts``, ``n_feasible``; ``grashof_type``, ``transmission_angle_range`` (deg, full
+    rotation), ``branch_defect``, ``order_defect``: from :class:`fourbar.kinematics.FourBar`,
+    not from the constraints; ``pose_error``: :class:`PoseError`; ``message``; ``start_objectives``:
+    eq 26 of every feasible start (sorted).
+    """
+    mechanism: dict
+    x: np.ndarray
+    objective: float
+    margins: dict
+    success: bool
+    n_starts: int
+    n_feasible: int
+    grashof_type: str
+    transmission_angle_range: tuple
+    branch_defect: bool
+    order_defect: bool
+    pose_error: PoseError
+    message: str
+    start_objectives: np.ndarray
+
+
+def _as_fourbar(mech, points):
+    """A FourBar carrying the first pose's coupler points from a FourBar, dict or 8-vector."""
+    if isinstance(mech, FourBar):
+        piv = (mech.a0, mech.a1, mech.b0, mech.b1)
+    elif hasattr(mech, "keys"):
+        piv = tuple(mech[k] for k in ("a0", "a1", "b0", "b1"))
+    else:
+        x = np.asarray(mech, float)
+        if x.shape != (8,):
+            raise ValueError(f"fourbar_or_pivots must be a FourBar, a dict a0, a1, b0, b1 or an 8-vector, got {mech!r}")
+        piv = (x[0:2], x[2:4], x[4:6], x[6:8])
+    return FourBar(*piv, coupler_points=points[0])
+
+
+def _fit_rotation(prescribed, reached):
+    """Signed rotation (deg) of the least-squares rigid fit prescribed -> reached, (..., 3, 2)."""
+    a = prescribed - prescribed.mean(-2, keepdims=True)
+    b = reached - reached.mean(-2, keepdims=True)
+    return np.degrees(np.arctan2(_cross(a, b).sum(-1), (a * b).sum((-1, -2))))
+
+
+def pose_error(fourbar_or_pivots, points, load_case=None, branch=None, grid=720):
+    """Distance between prescribed poses and the closest poses a mechanism actually reaches.
+
+    The mechanism carries the prescribed pose-1 points p, q, r rigidly on its coupler. For each
+    pose j the crank angle is found on one branch (default: the first pose's) by a global grid
+    over the full turn followed by shrinking grids around the best angle, minimizing the sum of
+    squared distances of the three coupler points from those prescribed.
+
+    Parameters
+    ----------
+    fourbar_or_pivots : FourBar, dict with a0, a1, b0, b1, or array_like (8,)
+        The mechanism (pivots in the first pose); a FourBar's own coupler points are ignored.
+    points : array_like, shape (N, 3, 2)
+        Prescribed coupler points.
+    load_case : fourbar.LoadCase, optional
+        When given (and :mod:`fourbar.fea` is available), also the elastic pose error: the coupler
+        points moved by :func:`fourbar.fea.deflect` under ``load_case.force`` at q.
+    branch : {+1, -1}, optional
+        Assembly branch to search on; default the first pose's (:attr:`FourBar.branch`).
+    grid : int
+        Number of angles of the global grid.
+
+    Returns
+    -------
+    PoseError
+    """
+    pts = validate_points(points, "points")
+    fb = _as_fourbar(fourbar_or_pivots, pts)
+    br = int(branch if branch is not None else (fb.branch or 1))
+    th = np.linspace(0.0, 2 * np.pi, int(grid), endpoint=False)[None, :].repeat(len(pts), 0)
+    width, rows = np.pi / grid, np.arange(len(pts))
+    for k in range(10):
+        asm = fb.assemble(th, branch=br, check=False)
+        cost = np.where(asm.assembled, ((asm.points - pts[:, None]) ** 2).sum((-1, -2)), np.inf)
+        best = th[rows, np.argmin(cost, axis=1)]
+        th = best[:, None] + np.linspace(-1.0, 1.0, 41) * width
+        width /= 10.0
+    theta = np.mod(best, 2 * np.pi)
+    asm = fb.assemble(theta, branch=br, check=False)
+    reached = asm.points
+    dist = _norm(reached - pts)
+    out = dict(theta=theta, branch=br, points=reached, distance=dist, max_distance=dist.max(-1),
+               rotation_error=_fit_rotation(pts, reached))
+    if load_case is not None:
+        if _deflect is None:
+            out["elastic_note"] = "fourbar.fea is not available"
+        elif not np.all(asm.assembled):
+            out["elastic_note"] = "a pose could not be reached on this branch"
+        else:
+            try:
+                with np.errstate(all="ignore"):
+                    d = _deflect(fb.a0, asm.a1, fb.b0, asm.b1, reached[:, 1], load_case.force,
+                                 load_case.crank, load_case.follower, coupler_points=reached)
+                moved = d.coupler_points
+                edist = _norm(moved - pts)
+                out.update(elastic_points=moved, elastic_distance=edist, elastic_max_distance=edist.max(-1),
+                           elastic_rotation_error=_fit_rotation(pts, moved))
+            except ValueError as exc:
+                out["elastic_note"] = f"deflection model failed: {exc}"
+    return PoseError(**out)
+
+
+def _extra(X, D, s_branch, s_order, mu_min, mu_max, margin, length, order):
+    """Grashof, transmission, branch and order margins at designs X (..., 8): (..., m)."""
+    a0, a1, b0, b1 = X[..., 0:2], X[..., 2:4], X[..., 4:6], X[..., 6:8]
+    r, c, f, g = _norm(a1 - a0), _norm(b1 - a1), _norm(b1 - b0), _norm(b0 - a0)
+    gr = np.stack([c - r, f - r, g - r, f + g - r - c, c + g - r - f, c + f - r - g], -1) / length - margin
+    with np.errstate(all="ignore"):
+        mu_lo = transmission_angle_from_diagonal(c, f, np.abs(g - r))
+        mu_hi = transmission_angle_from_diagonal(c, f, g + r)
+    tr = np.radians(np.stack([mu_lo - mu_min, mu_max - mu_hi], -1))
+    B, t = D[:, :2, :2], D[:, :2, 2]
+    a1j = np.einsum("nij,...j->...ni", B, a1) + t           # (..., N, 2)
+    b1j = np.einsum("nij,...j->...ni", B, b1) + t
+    u, v = b0[..., None, :] - a1j, b1j - a1j
+    brn = s_branch * _cross(u, v) / (_norm(u) * _norm(v)) - margin
+    parts = [gr, tr, brn]
+    if order:
+        w = a1j - a0[..., None, :]
+        y, x = s_order * _cross(w[..., :-1, :], w[..., 1:, :]), (w[..., :-1, :] * w[..., 1:, :]).sum(-1)
+        step = np.arctan2(y, x)
+        parts += [y / (_norm(w[..., :-1, :]) * _norm(w[..., 1:, :])), (2 * np.pi - step.sum(-1))[..., None]]
+    return np.concatenate(parts, -1)
+
+
+def _snapshot(lc):
+    """The load case's fields with section properties computed once (LoadCase recomputes them on
+    every access, which would dominate the solver's callbacks)."""
+    rod = lambda r: SimpleNamespace(E=r.E, second_moment=r.second_moment)  # noqa: E731
+    return SimpleNamespace(force=lc.force, tau_max=lc.tau_max, delta_max=lc.delta_max,
+                           crank=rod(lc.crank), follower=rod(lc.follower))
+
+
+class _Start:
+    """One SLSQP solve of the integrated program, scaled like :func:`fourbar.synthesis.synthesize`."""
+
+    def __init__(self, task):
+        (self.pts, self.D, self.lc, x0, self.bounds, self.mu, self.margin, self.length,
+         self.order, self.options) = task
+        self.fast_lc = None if self.lc is None else _snapshot(self.lc)
+        self.q = self.pts[:, 1]
+        self.x0 = np.asarray(x0, float)
+        a1j = self.D[0, :2] @ _hom(self.x0[2:4])
+        cr = _cross(self.x0[4:6] - a1j, self.D[0, :2] @ _hom(self.x0[6:8]) - a1j)
+        self.s_branch = 1.0 if cr >= 0 else -1.0
+        w = np.einsum("nij,j->ni", self.D[:, :2], _hom(self.x0[2:4])) - self.x0[0:2]
+        self.s_order = 1.0 if _cross(w[:-1], w[1:]).sum() >= 0 else -1.0
+        self.h = 1e-6 * self.length
+        self._key = None
+
+    def extra(self, X):
+        return _extra(X, self.D, self.s_branch, self.s_order, *self.mu, self.margin, self.length, self.order)
+
+    def _eval(self, x):
+        if self._key is not None and np.array_equal(x, self._key):
+            return self._val
+        with np.errstate(all="ignore"):
+            f = objective(x, self.D) / self.length ** 4
+            gf = np.nan_to_num(objective_gradient(x, self.D)) / self.length ** 4
+            steps = np.concatenate([np.zeros((1, 8)), self.h * np.eye(8), -self.h * np.eye(8)])
+            e = self.extra(x + steps)
+            c, J = [e[0]], [(e[1:9] - e[9:]).T / (2 * self.h)]
+            if self.lc is not None:
+                m = constraint_margins(x, self.D, self.q, self.fast_lc).reshape(-1)
+                c.insert(0, np.where(np.isfinite(m), m, _LOCKED))
+                J.insert(0, np.nan_to_num(constraint_jacobian(x, self.D, self.q, self.fast_lc).reshape(-1, 8)))
+            c, J = np.concatenate(c), np.concatenate(J)
+        self._key = np.array(x)
+        self._val = (float(f) if np.isfinite(f) else 1e30, gf, np.where(np.isfinite(c), c, _LOCKED), np.nan_to_num(J))
+        return self._val
+
+    def solve(self):
+        con = {"type": "ineq", "fun": lambda x: self._eval(x)[2], "jac": lambda x: self._eval(x)[3]}
+        try:
+            with warnings.catch_warnings(), np.errstate(all="ignore"):
+                warnings.simplefilter("ignore", RuntimeWarning)
+                res = minimize(lambda x: self._eval(x)[0], self.x0, jac=lambda x: self._eval(x)[1],
+                               method="SLSQP", bounds=self.bounds, constraints=[con], options=self.options)
+            x = res.x
+        except Exception:                              # a failed start is just not feasible
+            return self.x0, np.inf, False, self.s_branch, self.s_order
+        c = self._eval(x)[2]
+        ok = bool(np.all(np.isfinite(x)) and np.all(c >= -FEASIBILITY_TOL))
+        return x, float(objective(x, self.D)), ok, self.s_branch, self.s_order
+
+
+def _run_start(task):
+    """Module-level (picklable) worker: one start -> (x, objective, feasible, branch, order)."""
+    return _Start(task).solve()
+
+
+def _box(pts, bounds):
+    """Sampling box and SLSQP bounds (8, 2): given, or the poses' bounding box centre +- 2.5 times
+    its largest half-width, for every pivot coordinate."""
+    if bounds is not None:
+        b = np.asarray(bounds, float)
+        if b.shape != (8, 2) or not np.all(np.isfinite(b)) or np.any(b[:, 0] >= b[:, 1]):
+            raise ValueError(f"bounds must be 8 finite (low, high) pairs with low < high, got {bounds!r}")
+        return b
+    flat = pts.reshape(-1, 2)
+    lo, hi = flat.min(0), flat.max(0)
+    centre, half = (lo + hi) / 2, 2.5 * (hi - lo).max() / 2
+    return np.tile(np.stack([centre - half, centre + half], -1), (4, 1))
+
+
+def integrated_synthesis(points, load_case, grashof="crank-rocker", mu_min=40.0, mu_max=140.0, n_starts=256,
+                         seed=0, bounds=None, executor=None, order=True, margin=1e-3, displacements="affine",
+                         options=None):
+    """Multi-start synthesis with the selection conditions as constraints (module notes).
+
+    Parameters
+    ----------
+    points : array_like, shape (N, 3, 2)
+        Prescribed coupler points p, q, r of each pose (N >= 3).
+    load_case : fourbar.LoadCase or None
+        Load and limits of eqs 18, 21, 25; None: rigid links, no elastic constraints.
+    grashof : {"crank-rocker"}
+        Requested Grashof type (only crank-rocker is formulated).
+    mu_min, mu_max : float
+        Transmission-angle limits (deg) over the full rotation.
+    n_starts : int
+        Number of starts, a Latin hypercube (``scipy.stats.qmc``) over the box ``bounds``.
+    seed : int
+        Seed of the Latin hypercube.
+    bounds : array_like (8, 2), optional
+        Box for the starts and bounds of SLSQP; default: centre of the poses' bounding box +- 2.5
+        times its largest half-width, for every coordinate.
+    executor : concurrent.futures.Executor-like, optional
+        Its ``.map`` runs the starts (e.g. a ProcessPoolExecutor); default sequential.
+    order : bool
+        Also constrain the order of the poses along the crank's turn.
+    margin : float
+        Margin of the Grashof (relative to the poses' size) and branch (sine) inequalities.
+    displacements : {"affine", "rigid"}
+        Eq 3 or least-squares rigid displacement matrices.
+    options : dict, optional
+        SLSQP options, default ``{"maxiter": 300, "ftol": 1e-12}``.
+
+    Returns
+    -------
+    IntegratedResult
+        The feasible start with the smallest eq 26, verified with FourBar and its pose error.
+    """
+    pts = validate_points(points, "points", min_poses=3)
+    if grashof != "crank-rocker":
+        raise ValueError(f"grashof: only 'crank-rocker' is formulated, got {grashof!r}")
+    if not 0.0 <= mu_min < mu_max <= 180.0:
+        raise ValueError(f"need 0 <= mu_min < mu_max <= 180, got {mu_min!r}, {mu_max!r}")
+    if int(n_starts) < 1:
+        raise ValueError(f"n_starts must be >= 1, got {n_starts!r}")
+    if displacements not in ("affine", "rigid"):
+        raise ValueError(f"displacements must be 'affine' or 'rigid', got {displacements!r}")
+    D = displacement_matrices(pts) if displacements == "affine" else rigid_displacements(pts)
+    box = _box(pts, bounds)
+    length = float(np.ptp(pts.reshape(-1, 2), axis=0).max())
+    starts = qmc.scale(qmc.LatinHypercube(d=8, rng=np.random.default_rng(seed)).random(int(n_starts)),
+                       box[:, 0], box[:, 1])
+    opts = {"maxiter": 300, "ftol": 1e-12, **(options or {})}
+    tasks = [(pts, D, load_case, x0, [tuple(b) for b in box], (float(mu_min), float(mu_max)), float(margin),
+              length, bool(order), opts) for x0 in starts]
+    runs = list(executor.map(_run_start, tasks)) if executor is not None else [_run_start(t) for t in tasks]
+    feasible = [k for k, r in enumerate(runs) if r[2]]
+    objs = np.sort([runs[k][1] for k in feasible])
+    if not feasible:
+        k = int(np.argmin([r[1] if np.isfinite(r[1]) else np.inf for r in runs]))
+        msg = f"no feasible start among {len(runs)}; reporting the start with the smallest objective"
+    else:
+        k = min(feasible, key=lambda i: runs[i][1])
+        msg = f"{len(feasible)} of {len(runs)} starts feasible"
+    x, _, ok, s_b, s_o = runs[k]
+    return _finish(_Start(tasks[k]), x, s_b, s_o, ok, len(runs), len(feasible), objs, msg, mu_min, mu_max)
+
+
+def _finish(prob, x, s_b, s_o, ok, n, n_feas, objs, msg, mu_min, mu_max):
+    """Named margins, the independent FourBar check and the pose error of the chosen design."""
+    prob.s_branch, prob.s_order = s_b, s_o
+    N = len(prob.pts)
+    margins = {}
+    if prob.lc is not None:
+        m = constraint_margins(x, prob.D, prob.q, prob.lc)
+        margins.update({name: m[:, i] for i, name in enumerate(CONSTRAINT_NAMES)})
+    e = prob.extra(x)
+    margins.update(dict(zip(_GRASHOF_NAMES, e[:6])))
+    margins["transmission: mu >= mu_min"], margins["transmission: mu <= mu_max"] = e[6], e[7]
+    margins["branch"] = e[8:8 + N]
+    if prob.order:
+        margins["order: step"], margins["order: total < one turn"] = e[8 + N:7 + 2 * N], e[7 + 2 * N]
+    mech = {k: x[2 * i:2 * i + 2].copy() for i, k in enumerate(("a0", "a1", "b0", "b1"))}
+    try:
+        fb = FourBar(**mech, coupler_points=prob.pts[0])
+        gtype, trange = fb.grashof_type, fb.transmission_angle_range()
+        ca = fb.crank_angles(prob.D)
+        bdef, odef = ca.branch_defect, ca.order_defect
+        perr = pose_error(fb, prob.pts, prob.lc)
+    except ValueError as exc:
+        return IntegratedResult(mech, x, float(objective(x, prob.D)), margins, False, n, n_feas, "invalid",
+                                (np.nan, np.nan), True, True, None, f"{msg}; invalid mechanism: {exc}", objs)
+    tol = 1e-6
+    checks = {"grashof type": gtype == "crank-rocker",
+              "transmission range": trange[0] >= mu_min - tol and trange[1] <= mu_max + tol,
+              "branch defect": not bdef, "order defect": not (prob.order and odef)}
+    failed = [k for k, v in checks.items() if not v]
+    if ok and failed:
+        msg += "; the FourBar check failed: " + ", ".join(failed)
+    return IntegratedResult(mech, x, float(objective(x, prob.D)), margins, bool(ok and not failed), n, n_feas,
+                            gtype, trange, bdef, odef, perr, msg, objs)

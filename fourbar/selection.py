@@ -1,0 +1,448 @@
+"""Motion-generator selection (section 7; Martin, Russell and Sodhi), with the filter loop of Appendix 2.
+
+Input: the pivot loci of a sweep (section 8, Fig. 5), ``a0_i, a1_i, b0_i, b1_i`` (i = 0..M-1). As
+the paper does, the a- and b-loci are read as ONE continuous locus each: fixed pivots
+``stack(a0, b0)``, moving pivots ``stack(a1, b1)``. Dyad ``k`` is ``(fixed_k, moving_k)``: the
+a-dyad of sweep point ``k`` for ``k < M``, the b-dyad of sweep point ``k - M`` otherwise. Every
+ordered pair of dyads (crank ``c``, follower ``f``) is a candidate four-bar ``a0 = fixed_c,
+a1 = moving_c, b0 = fixed_f, b1 = moving_f`` (M = 81 -> 162 dyads -> 26,082 pairs).
+
+Filters, in the order of Fig. 4 (the figure itself is not in the text; this is the reading of
+section 7, which puts the filter loop "immediately after the Grashof criteria loop"):
+
+``distinct``      a dyad paired with itself, or any zero-length link (needed before block 1);
+``grashof``       block 1: the requested Grashof type, crank = first dyad (`grashof_type_codes`);
+``appendix2``     block 2: the filter loop of Appendix 2 (below);
+``transmission``  block 3: ``mu_min <= mu <= mu_max`` over the crank's motion
+                  (`transmission_angle_extremes`);
+``objective``     optional: objective 26 of the pair (recomputed, the dyads may come from
+                  different sweep points) at most ``objective_limit``;
+then block 4, minimum perimeter (sum of the four link lengths), orders the survivors, and
+optionally ``defects``: branch/order defects (`FourBar.crank_angles`) checked in perimeter
+order, the first clean candidate being selected.
+
+Appendix 2, literally. ``cell`` holds the rows (a0, a1, b0, b1) left by the Grashof loop (row 0
+is the ``(inf inf inf inf)`` seed, hence ``i`` from 1); ``CRANK`` is the one continuous
+fixed-pivot locus, ``CRANK_j = a0_j`` and ``CRANK_{j+end/2} = b0_j``. For each row and each j,
+``continue if cell_i,0 = CRANK_j`` skips the rest of that j-iteration (MathCAD's ``continue``
+acts on the innermost loop), and otherwise ``M1 <- inf if cell_i,2 = CRANK_{j+end/2}`` voids the
+row. So a row is voided iff, for some j, its follower fixed pivot is ``b0_j`` while its crank
+fixed pivot is not ``a0_j``: every pair whose follower is a b-dyad must have as crank the a-dyad
+of the SAME sweep point (the sweep's own solution); pairs whose follower is an a-dyad pass
+untouched (a-a pairs and b-crank/a-follower pairs, including the sweep solution turned around).
+Voided rows stay in the matrix as inf rows, so the perimeter loop never picks them.
+``appendix2="literal"`` (default) implements exactly this, comparing coordinates as the loop
+does (for distinct pivots: by dyad identity); ``"counterpart"`` the other reading (drop only the sweep point's
+own pair with roles swapped, ``(b_j, a_j)``; self pairs go in ``distinct``); ``"same-point"``
+keeps only the sweep solutions ``(a_j, b_j)`` (the only pairs whose elastic constraints the
+sweep checked); ``"none"`` switches block 2 off.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from ._validate import array
+from .kinematics import (GRASHOF_TYPES, FourBar, grashof_type_codes, transmission_angle_extremes)
+from .objective import objective as _objective26
+from .poses import displacement_matrices, validate_points
+
+__all__ = ["FILTERS", "APPENDIX2_MODES", "SelectionResult", "select", "select_bruteforce", "candidate_pairs"]
+
+#: Filter names, in order (keys of ``SelectionResult.counts`` after ``"candidates"``).
+FILTERS = ("distinct", "grashof", "appendix2", "transmission", "objective", "defects")
+APPENDIX2_MODES = ("literal", "counterpart", "same-point", "none")
+_COLUMNS = ("crank_dyad", "follower_dyad", "crank", "coupler", "follower", "ground", "perimeter",
+            "grashof", "mu_min", "mu_max", "objective")
+_TABLE_ROWS, _NEAR = 20, 5
+
+
+@dataclass(frozen=True, eq=False)
+class SelectionResult:
+    """Outcome of :func:`select`.
+
+    Attributes
+    ----------
+    mechanism : dict or None
+        ``a0, a1, b0, b1`` (2-vectors) of the selected four-bar; None when nothing passed.
+    pair : tuple of int or None
+        (crank dyad, follower dyad); dyad k < M is the a-dyad of sweep point k, else the b-dyad
+        of sweep point k - M (`dyad_label`).
+    link_lengths : dict or None
+        ``crank, coupler, follower, ground``.
+    perimeter, grashof_type, transmission_angle_range, objective
+        Of the selected four-bar (objective 26 only when ``points`` were given).
+    counts : dict
+        ``"candidates"`` then, per filter applied (`FILTERS` order), how many survived it; a
+        filter's input is the previous entry. ``"defects"``: 1 if a clean candidate was found.
+    table : dict of ndarray
+        The survivors sorted by perimeter (top 20): columns ``crank_dyad, follower_dyad, crank,
+        coupler, follower, ground, perimeter, grashof`` (type names), ``mu_min, mu_max, objective``.
+    removed_by : str or None
+        When nothing passed: the filter that removed the last candidates.
+    near_misses : tuple of dict
+        When nothing passed: the best few candidates that entered ``removed_by``, with the table's
+        columns and ``miss`` (how far they missed: degrees outside the limits, Grashof inequality
+        excess / perimeter, objective above the limit, ...) and, for ``defects``, their defects.
+    defect_checks : tuple of dict
+        The candidates rejected by the defect check (in perimeter order) with their defects.
+    settings : dict
+        The arguments of the selection, and ``M`` (sweep points).
+    """
+    mechanism: dict | None
+    pair: tuple | None
+    link_lengths: dict | None
+    perimeter: float | None
+    grashof_type: str | None
+    transmission_angle_range: tuple | None
+    objective: float | None
+    counts: dict
+    table: dict
+    removed_by: str | None = None
+    near_misses: tuple = ()
+    defect_checks: tuple = ()
+    settings: dict = field(default_factory=dict)
+
+    def dyad_label(self, k):
+        """``'a[i]'`` or ``'b[i]'``: locus and sweep point (0-based) of dyad ``k``."""
+        m = self.settings["M"]
+        return f"a[{k}]" if k < m else f"b[{k - m}]"
+
+    def summary(self):
+        """A readable multi-line report: settings, counts per filter, the choice or why none."""
+        s = self.settings
+        lines = [f"Motion-generator selection (section 7): M = {s['M']} sweep points, grashof = {s['grashof']}, "
+                 f"{s['mu_min']:g} <= mu <= {s['mu_max']:g} deg, appendix2 = {s['appendix2']}, "
+                 f"one locus = {s['read_as_one_locus']}"]
+        prev = None
+        for name, n in self.counts.items():
+            lines.append(f"  {name:<13}{n:>8}" if prev is None else f"  {name:<13}{prev:>8} -> {n}")
+            prev = n
+        if self.mechanism is None:
+            lines.append(f"Nothing passed: the last candidates were removed by '{self.removed_by}'. Near misses:")
+            rows = self.near_misses
+        else:
+            m, L = self.mechanism, self.link_lengths
+            c, f = self.pair
+            lines.append(f"Selected: crank dyad {self.dyad_label(c)}, follower dyad {self.dyad_label(f)}")
+            lines.append("  " + ", ".join(f"{k} = ({v[0]:.4f}, {v[1]:.4f})" for k, v in m.items()))
+            lines.append("  links " + ", ".join(f"{k} {v:.4f}" for k, v in L.items()) +
+                         f"; perimeter {self.perimeter:.4f}; {self.grashof_type}")
+            mu = self.transmission_angle_range
+            lines.append(f"  transmission angle {mu[0]:.2f} .. {mu[1]:.2f} deg" +
+                         ("" if self.objective is None else f"; objective 26 = {self.objective:.6g}"))
+            rows = [dict(zip(self.table, r)) for r in zip(*self.table.values())][:5]
+            lines.append("Smallest perimeters:" if rows else "")
+        for r in rows:
+            extra = "".join(f"; {k} {r[k]}" for k in ("miss", "defects") if k in r)
+            obj = "" if not np.isfinite(r["objective"]) else f", obj {r['objective']:.4g}"
+            lines.append(f"  {self.dyad_label(int(r['crank_dyad']))} -> {self.dyad_label(int(r['follower_dyad']))}: "
+                         f"P {r['perimeter']:.4f}, {r['grashof']}, mu {r['mu_min']:.2f}..{r['mu_max']:.2f}{obj}{extra}")
+        return "\n".join(line for line in lines if line)
+
+
+def _inputs(a0, a1, b0, b1, grashof, mu_min, mu_max, points, objective_limit, appendix2):
+    loci = {n: array(v, n, tail=(2,), min_leading=1) for n, v in (("a0", a0), ("a1", a1), ("b0", b0), ("b1", b1))}
+    shapes = {n: v.shape for n, v in loci.items()}
+    if len(set(shapes.values())) > 1:
+        raise ValueError(f"a0, a1, b0, b1 must have the same shape (M, 2), got {shapes}")
+    if grashof is not None and grashof not in GRASHOF_TYPES:
+        raise ValueError(f"grashof must be None or one of {GRASHOF_TYPES}, got {grashof!r}")
+    lims = {n: float(array(v, n, tail=())) for n, v in (("mu_min", mu_min), ("mu_max", mu_max))}
+    if not (0.0 <= lims["mu_min"] < lims["mu_max"] <= 180.0):
+        raise ValueError(f"mu_min, mu_max must satisfy 0 <= mu_min < mu_max <= 180 deg, got {mu_min!r}, {mu_max!r}")
+    if appendix2 not in APPENDIX2_MODES:
+        raise ValueError(f"appendix2 must be one of {APPENDIX2_MODES}, got {appendix2!r}")
+    pts = None if points is None else validate_points(points, "points")
+    if objective_limit is not None:
+        objective_limit = float(array(objective_limit, "objective_limit", tail=()))
+        if objective_limit < 0 or pts is None:
+            raise ValueError("objective_limit must be >= 0 and needs points (objective 26 is over the poses)")
+    return loci, lims["mu_min"], lims["mu_max"], pts, objective_limit
+
+
+def candidate_pairs(m, read_as_one_locus=True):
+    """Index arrays (crank, follower) of the candidate dyad pairs for ``m`` sweep points.
+
+    One locus: every ordered pair of distinct dyads of the 2m (``k * 2m + l`` order). Otherwise
+    the original two-locus reading: crank from the a-locus, follower from the b-locus (m^2 pairs).
+    """
+    if read_as_one_locus:
+        c, f = np.divmod(np.arange(4 * m * m), 2 * m)
+        keep = c != f
+        return c[keep], f[keep]
+    c, f = np.divmod(np.arange(m * m), m)
+    return c, f + m
+
+
+def _appendix2_keep(c, f, fixed, mode):
+    """Block 2 (module notes) for crank dyads ``c``, follower dyads ``f``; ``fixed`` = CRANK (2M, 2)."""
+    c, f, m = np.asarray(c), np.asarray(f), len(fixed) // 2
+    if mode == "literal":  # void[f, c]: some j with fixed_f == b0_j and fixed_c != a0_j
+        is_a, is_b = (np.all(fixed[:, None] == fixed[None, s], -1) for s in (slice(0, m), slice(m, None)))
+        return ~((is_b.astype(np.int64) @ (~is_a).T.astype(np.int64)) > 0)[f, c]
+    if mode == "counterpart":
+        return ~((c >= m) & (f == c - m))
+    if mode == "same-point":
+        return (c < m) & (f == c + m)
+    return np.ones(np.shape(c), dtype=bool)
+
+
+def _appendix2_loop(row, CRANK):
+    """Appendix 2 for ONE row (a0, a1, b0, b1), transcribed loop by loop (for select_bruteforce)."""
+    half = len(CRANK) // 2
+    M1 = row
+    for j in range(half):
+        if np.array_equal(row[0], CRANK[j]):
+            continue
+        if np.array_equal(row[2], CRANK[j + half]):
+            M1 = None  # (inf inf inf inf)
+    return M1 is not None
+
+
+def _grashof_miss(L, want):
+    """How far link lengths (K, 4) miss the Grashof type ``want`` (0 = meets it), per perimeter."""
+    s, l, P = L.min(1), L.max(1), L.sum(1)
+    excess = (s + l - (P - s - l)) / P
+    need = {"crank-rocker": L[:, 0], "double-crank": L[:, 3], "double-rocker": L[:, 1:3].min(1)}
+    if want in need:
+        return np.maximum(excess, 0) + (need[want] - s) / P
+    return np.maximum(-excess, 0) if want == "non-grashof" else np.abs(excess)
+
+
+class _Pairs:
+    """Vectorized link lengths and derived quantities of candidate pairs (c, f)."""
+
+    def __init__(self, loci, read_as_one_locus, D):
+        self.m = len(loci["a0"])
+        self.fixed = np.concatenate([loci["a0"], loci["b0"]])
+        self.moving = np.concatenate([loci["a1"], loci["b1"]])
+        self.c, self.f = candidate_pairs(self.m, read_as_one_locus)
+        self.D = D
+        fx, mv, c, f = self.fixed, self.moving, self.c, self.f
+        arm = np.hypot(*(mv - fx).T)
+        self.L = np.stack([arm[c], np.hypot(*(mv[f] - mv[c]).T), arm[f], np.hypot(*(fx[f] - fx[c]).T)], 1)
+        self.P = self.L[:, 0] + self.L[:, 1] + self.L[:, 2] + self.L[:, 3]
+        scale = 1.0 + np.maximum(np.abs(fx).max(1)[c], np.abs(fx).max(1)[f])
+        scale = np.maximum(scale, 1.0 + np.maximum(np.abs(mv).max(1)[c], np.abs(mv).max(1)[f]))
+        self.nondegenerate = (c != f) & np.all(self.L > 1e-12 * scale[:, None], axis=1)
+
+    def X(self, idx):
+        c, f = self.c[idx], self.f[idx]
+        return np.concatenate([self.fixed[c], self.moving[c], self.fixed[f], self.moving[f]], 1)
+
+    def objective(self, idx):
+        if self.D is None:
+            return np.full(len(idx), np.nan)
+        return _objective26(self.X(idx), self.D)
+
+    def rows(self, idx, extra=None):
+        """Table columns for pair indices ``idx`` (and extra columns)."""
+        idx = np.asarray(idx, dtype=int)
+        L = self.L[idx]
+        ok = np.all(L > 0, axis=1)
+        code = np.full(len(idx), -1)
+        lo, hi = np.full(len(idx), np.nan), np.full(len(idx), np.nan)
+        if ok.any():
+            code[ok] = grashof_type_codes(*L[ok].T)
+            lo[ok], hi[ok] = transmission_angle_extremes(*L[ok].T)
+        cols = (self.c[idx], self.f[idx], *L.T, self.P[idx],
+                np.array([GRASHOF_TYPES[k] if k >= 0 else "degenerate" for k in code], dtype=object),
+                lo, hi, self.objective(idx))
+        out = dict(zip(_COLUMNS, cols))
+        out.update(extra or {})
+        return out
+
+
+def _defects(fourbar, D):
+    ca = fourbar.crank_angles(D)
+    return ca.defects + (("unreachable pose",) if not np.all(np.isfinite(ca.residual)) else ())
+
+
+def _finish(pairs, counts, order, removed_by, near, checks, settings):
+    table = pairs.rows(order[:_TABLE_ROWS])
+    if removed_by is not None:
+        return SelectionResult(None, None, None, None, None, None, None, counts, table, removed_by,
+                               tuple(near), tuple(checks), settings)
+    r = pairs.rows(order[:1])
+    c, f = int(r["crank_dyad"][0]), int(r["follower_dyad"][0])
+    mech = {"a0": pairs.fixed[c].copy(), "a1": pairs.moving[c].copy(),
+            "b0": pairs.fixed[f].copy(), "b1": pairs.moving[f].copy()}
+    obj = float(r["objective"][0])
+    return SelectionResult(mech, (c, f), {k: float(r[k][0]) for k in _COLUMNS[2:6]}, float(r["perimeter"][0]),
+                           r["grashof"][0], (float(r["mu_min"][0]), float(r["mu_max"][0])),
+                           None if np.isnan(obj) else obj, counts, table, None, (), tuple(checks), settings)
+
+
+def _near(pairs, idx, miss, extra=None):
+    """The best few of ``idx`` by ``miss`` (then perimeter), as row dicts."""
+    pick = np.lexsort((pairs.P[idx], miss))[:_NEAR]
+    best = idx[pick]
+    rows = pairs.rows(best, {"miss": np.round(np.asarray(miss)[pick], 6)})
+    out = [dict(zip(rows, vals)) for vals in zip(*rows.values())]
+    for r, k in zip(out, best):
+        r.update((extra or {}).get(int(k), {}))
+    return out
+
+
+def select(a0, a1, b0, b1, grashof="crank-rocker", mu_min=40, mu_max=140, points=None, read_as_one_locus=True,
+           check_defects=True, objective_limit=None, appendix2="literal"):
+    """Select the motion generator from sweep loci (section 7, Appendix 2, Fig. 4 blocks 1-4), vectorized.
+
+    Parameters
+    ----------
+    a0, a1, b0, b1 : array_like, shape (M, 2)
+        Pivot loci of the sweep (e.g. ``fourbar.synthesis.sweep(...).loci()``).
+    grashof : str or None
+        Required Grashof type, one of `fourbar.kinematics.GRASHOF_TYPES`, crank = first dyad;
+        None: any type.
+    mu_min, mu_max : float
+        Transmission-angle limits (deg) over the crank's motion; the paper: 40, 140.
+    points : array_like (N, 3, 2), optional
+        Prescribed poses: objective 26 of each candidate (``D = displacement_matrices(points)``),
+        and, with ``check_defects``, the branch/order defect check.
+    read_as_one_locus : bool
+        True (the paper): stack the a- and b-loci, any dyad in any role; False: crank from the
+        a-locus, follower from the b-locus.
+    check_defects : bool
+        With ``points``: check the survivors in perimeter order with `FourBar.crank_angles`
+        (coupler points = pose 1's p, q, r) and select the first without a branch or order
+        defect (or unreachable pose).
+    objective_limit : float, optional
+        Drop candidates whose objective 26 exceeds it (needs ``points``).
+    appendix2 : {"literal", "counterpart", "same-point", "none"}
+        Reading of the Appendix 2 filter loop (module notes).
+
+    Returns
+    -------
+    SelectionResult
+        Never empty-handed: when nothing passes, ``removed_by`` and ``near_misses`` say why.
+
+    Raises
+    ------
+    ValueError
+        Naming the argument: loci of different shapes or non-finite, bad limits, unknown
+        ``grashof`` or ``appendix2``, bad ``points``, ``objective_limit`` without points.
+    """
+    loci, mu_min, mu_max, pts, limit = _inputs(a0, a1, b0, b1, grashof, mu_min, mu_max, points,
+                                                objective_limit, appendix2)
+    D = None if pts is None else displacement_matrices(pts)
+    pairs = _Pairs(loci, read_as_one_locus, D)
+    settings = dict(M=pairs.m, grashof=grashof, mu_min=mu_min, mu_max=mu_max, read_as_one_locus=bool(read_as_one_locus),
+                    check_defects=bool(check_defects and pts is not None), objective_limit=limit, appendix2=appendix2)
+    idx = np.arange(len(pairs.c))
+    counts = {"candidates": int(idx.size)}
+    L = lambda i: pairs.L[i].T  # noqa: E731
+
+    def grashof_test(i):
+        keep = np.ones(i.size, bool) if grashof is None else grashof_type_codes(*L(i)) == GRASHOF_TYPES.index(grashof)
+        return keep, (lambda: _grashof_miss(pairs.L[i], grashof))
+
+    def transmission_test(i):
+        lo, hi = transmission_angle_extremes(*L(i))
+        miss = np.nan_to_num(np.maximum(mu_min - lo, 0) + np.maximum(hi - mu_max, 0), nan=360.0)
+        return miss == 0, (lambda: miss)
+
+    def objective_test(i):
+        obj = pairs.objective(i)
+        return obj <= limit, (lambda: obj - limit)
+
+    tests = [("distinct", lambda i: (pairs.nondegenerate[i], lambda: -pairs.L[i].min(1) / pairs.P[i])),
+             ("grashof", grashof_test),
+             ("appendix2", lambda i: (_appendix2_keep(pairs.c[i], pairs.f[i], pairs.fixed, appendix2),
+                                      lambda: pairs.P[i])),
+             ("transmission", transmission_test)]
+    if limit is not None:
+        tests.append(("objective", objective_test))
+    for name, test in tests:
+        keep, miss = test(idx)
+        if idx.size and not keep.any():
+            counts[name] = 0
+            return _finish(pairs, counts, idx[:0], name, _near(pairs, idx, miss()), (), settings)
+        idx = idx[keep]
+        counts[name] = int(idx.size)
+    order = idx[np.lexsort((pairs.f[idx], pairs.c[idx], pairs.P[idx]))]  # block 4: minimum perimeter
+    checks = []
+    if settings["check_defects"] and order.size:
+        for k in order:
+            fb = FourBar(*pairs.X([k])[0].reshape(4, 2), coupler_points=pts[0])
+            found = _defects(fb, D)
+            if not found:
+                break
+            checks.append((int(k), found))
+        counts["defects"] = int(len(checks) < order.size)
+        done = {k for k, _ in checks}
+        if not counts["defects"]:
+            extra = {k: {"defects": ", ".join(d)} for k, d in checks}
+            return _finish(pairs, counts, order[:0], "defects",
+                           _near(pairs, order, np.arange(order.size), extra), _check_rows(pairs, checks), settings)
+        order = np.array([k for k in order if k not in done], dtype=int)
+    return _finish(pairs, counts, order, None, (), _check_rows(pairs, checks), settings)
+
+
+def _check_rows(pairs, checks):
+    return [{"crank_dyad": int(pairs.c[k]), "follower_dyad": int(pairs.f[k]), "perimeter": float(pairs.P[k]),
+             "defects": d} for k, d in checks]
+
+
+def select_bruteforce(a0, a1, b0, b1, grashof="crank-rocker", mu_min=40, mu_max=140, points=None,
+                      read_as_one_locus=True, check_defects=True, objective_limit=None, appendix2="literal"):
+    """The selection of :func:`select` as a plain Python loop over pairs, one `FourBar` each.
+
+    An independent implementation (for tests and the benchmark): degenerate pairs are those
+    `FourBar` refuses, Appendix 2 ``"literal"`` runs the MathCAD loop on coordinates
+    (`_appendix2_loop`), objective 26 one pair at a time. Returns ``(pair or None, counts)``.
+    """
+    loci, mu_min, mu_max, pts, limit = _inputs(a0, a1, b0, b1, grashof, mu_min, mu_max, points,
+                                                objective_limit, appendix2)
+    m = len(loci["a0"])
+    fixed, moving = np.concatenate([loci["a0"], loci["b0"]]), np.concatenate([loci["a1"], loci["b1"]])
+    D = None if pts is None else displacement_matrices(pts)
+    names = ["distinct", "grashof", "appendix2", "transmission"] + (["objective"] if limit is not None else [])
+    passed = dict.fromkeys(names, 0)
+    survivors, n = [], 0
+    for c in range(2 * m if read_as_one_locus else m):
+        for f in (range(2 * m) if read_as_one_locus else range(m, 2 * m)):
+            if c == f:
+                continue
+            n += 1
+            try:
+                fb = FourBar(fixed[c], moving[c], fixed[f], moving[f])
+            except ValueError:
+                continue
+            passed["distinct"] += 1
+            if grashof is not None and fb.grashof_type != grashof:
+                continue
+            passed["grashof"] += 1
+            if appendix2 == "literal":
+                ok = _appendix2_loop((fixed[c], moving[c], fixed[f], moving[f]), fixed)
+            else:
+                ok = bool(_appendix2_keep(c, f, fixed, appendix2))
+            if not ok:
+                continue
+            passed["appendix2"] += 1
+            lo, hi = fb.transmission_angle_range()
+            if not (mu_min <= lo and hi <= mu_max):
+                continue
+            passed["transmission"] += 1
+            if limit is not None:
+                if float(_objective26(np.concatenate([fb.a0, fb.a1, fb.b0, fb.b1]), D)) > limit:
+                    continue
+                passed["objective"] += 1
+            L = fb.link_lengths
+            survivors.append((L["crank"] + L["coupler"] + L["follower"] + L["ground"], c, f, fb))
+    counts = {"candidates": n}
+    for name in names:
+        counts[name] = passed[name]
+        if passed[name] == 0:
+            return None, counts
+    survivors.sort(key=lambda s: s[:3])
+    if check_defects and pts is not None:
+        for _, c, f, fb in survivors:
+            if not _defects(FourBar(fb.a0, fb.a1, fb.b0, fb.b1, coupler_points=pts[0]), D):
+                counts["defects"] = 1
+                return (c, f), counts
+        counts["defects"] = 0
+        return None, counts
+    return survivors[0][1:3], counts

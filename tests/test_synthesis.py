@@ -1,0 +1,321 @@
+"""Tests of N-pose synthesis and the pivot sweep (fourbar.synthesis, the paper's section 6).
+
+The reference four-bar is moved by an independent circle-intersection position analysis written
+here; the loads at a solution are recomputed from fourbar.static_loads and eqs 19, 22.
+"""
+from concurrent.futures import ProcessPoolExecutor, ThreadPoolExecutor
+
+import numpy as np
+import pytest
+from hypothesis import HealthCheck, given, settings, strategies as st
+
+import fourbar.synthesis as syn
+from fourbar import LoadCase, RoundRod, cantilever_deflection, euler_critical_load, static_loads
+from fourbar.objective import CONSTRAINT_NAMES, constraint_margins
+from fourbar.poses import displacement_matrices
+from fourbar.synthesis import COORDINATES, SweepResult, SynthesisResult, sweep, synthesize
+
+# A crank-rocker (crank 1.2 shortest; 1.2 + 4.03 <= 3.5 + 3.0) and a coupler triangle on it.
+A0, B0 = np.array([0.0, 0.0]), np.array([4.0, 0.5])
+CRANK, COUPLER, FOLLOWER = 1.2, 3.5, 3.0
+LOCAL = np.array([[0.6, 1.0], [1.4, 1.3], [2.0, 0.8]])       # p, q, r in the coupler frame (a1, a1->b1)
+
+
+def circle_intersection(c1, r1, c2, r2, sign=1.0):
+    """One intersection of two circles: the one to the left (sign=+1) of c1 -> c2."""
+    d = np.linalg.norm(c2 - c1)
+    a = (r1 ** 2 - r2 ** 2 + d ** 2) / (2 * d)
+    h = np.sqrt(r1 ** 2 - a ** 2)
+    e = (c2 - c1) / d
+    return c1 + a * e + sign * h * np.array([-e[1], e[0]])
+
+
+def known_poses(angles_deg):
+    """Poses (N, 3, 2) of the reference four-bar at the crank angles, and its design X."""
+    pts, X = [], None
+    for th in np.radians(angles_deg):
+        a1 = A0 + CRANK * np.array([np.cos(th), np.sin(th)])
+        b1 = circle_intersection(a1, COUPLER, B0, FOLLOWER, sign=-1.0)
+        u = (b1 - a1) / COUPLER
+        R = np.array([[u[0], -u[1]], [u[1], u[0]]])
+        pts.append(a1 + LOCAL @ R.T)
+        if X is None:
+            X = np.concatenate([A0, a1, B0, b1])
+    return np.array(pts), X
+
+
+ANGLES = [20, 60, 100, 150, 200, 250, 300]
+POINTS, TRUTH = known_poses(ANGLES)
+LENGTH = 3.0
+X_NEAR = TRUTH + np.array([0.08, -0.05, 0.04, 0.06, -0.07, 0.05, 0.03, -0.06])
+STEEL = 29e6
+
+
+def load_case(tau_max=2000.0, delta_max=0.02, force=(0.0, -500.0)):
+    return LoadCase(force=force, tau_max=tau_max, delta_max=delta_max,
+                    crank=RoundRod(STEEL, 0.5), follower=RoundRod(STEEL, 0.25))
+
+
+def independent_margins(x, points, lc):
+    """Margins of eqs 18, 21, 25 from static_loads, eq 19 and eq 22 (not the generated margins)."""
+    D = displacement_matrices(points)
+    a0, a1, b0, b1 = x[0:2], x[2:4], x[4:6], x[6:8]
+    out = []
+    for j in range(len(points)):
+        a1j = D[j, :2, :2] @ a1 + D[j, :2, 2]
+        b1j = D[j, :2, :2] @ b1 + D[j, :2, 2]
+        s = static_loads(a0, a1j, b0, b1j, points[j, 1], lc.force)
+        pcr = euler_critical_load(lc.follower.E, lc.follower.second_moment, np.linalg.norm(b1j - b0))
+        delta = cantilever_deflection(s.crank_transverse_load, np.linalg.norm(a1j - a0), lc.crank.E,
+                                      lc.crank.second_moment)
+        out.append([1 - (s.torque / lc.tau_max) ** 2, 1 - s.follower_force / pcr, 1 - (delta / lc.delta_max) ** 2])
+    return np.array(out)
+
+
+def assert_feasible_if_success(res, points, lc):
+    if res.success:
+        m = constraint_margins(res.x, displacement_matrices(points), points[:, 1], lc)
+        assert np.all(m >= -syn.FEASIBILITY_TOL), res.message
+        assert np.all(res.margins >= -syn.FEASIBILITY_TOL)
+
+
+# --- rigid N-pose synthesis -------------------------------------------------------------------
+
+@pytest.mark.parametrize("displacements", ["affine", "rigid"])
+def test_rigid_synthesis_recovers_known_mechanism(displacements):
+    res = synthesize(POINTS, x0=X_NEAR, displacements=displacements)
+    assert isinstance(res, SynthesisResult) and res.success, res.message
+    assert res.fun < 1e-10 * LENGTH ** 4
+    np.testing.assert_allclose(res.x, TRUTH, atol=1e-5)
+    np.testing.assert_allclose(res.a0, A0, atol=1e-5)
+    np.testing.assert_allclose(res.b1, TRUTH[6:], atol=1e-5)
+    assert res.margins.shape == (7, 0) and res.multipliers is None
+
+
+def test_six_and_eight_poses():
+    for angles in ([10, 70, 130, 190, 250, 310], [0, 45, 90, 135, 180, 225, 270, 315]):
+        pts, truth = known_poses(angles)
+        res = synthesize(pts, x0=truth + 0.05)
+        assert res.success and res.fun < 1e-10 * LENGTH ** 4
+        np.testing.assert_allclose(res.x, truth, atol=1e-5)
+
+
+def test_two_poses_accepted_under_determined():
+    res = synthesize(POINTS[:2], x0=X_NEAR)
+    assert res.success and res.fun < 1e-12
+
+
+def test_fixed_coordinates_are_held():
+    res = synthesize(POINTS, x0=X_NEAR, fixed={"a0x": 0.0, 5: 0.5})
+    assert res.x[0] == 0.0 and res.x[5] == 0.5
+    assert res.success and res.fun < 1e-10 * LENGTH ** 4
+    np.testing.assert_allclose(res.x, TRUTH, atol=1e-5)
+
+
+def test_bounds_respected():
+    bounds = [(None, None)] * 8
+    bounds[1] = (0.2, 1.0)                                   # truth a0y = 0 excluded
+    res = synthesize(POINTS, x0=X_NEAR + [0, 0.3, 0, 0, 0, 0, 0, 0], bounds=bounds)
+    assert 0.2 - 1e-12 <= res.x[1] <= 1.0 and res.fun > 1e-6
+
+
+# --- exact derivatives handed to SLSQP ----------------------------------------------------------
+
+@pytest.mark.parametrize("fixed", [None, {"a0x": 0.1, "b1y": 2.0}])
+def test_scaled_gradient_and_jacobian_match_finite_differences(fixed):
+    prob = syn._prepare(POINTS, load_case(), x0=X_NEAR, fixed=fixed)
+    z = prob.x0[prob.free] + 0.01
+    h = 1e-6
+    g_fd, j_fd = [], []
+    for k in range(z.size):
+        e = np.zeros_like(z)
+        e[k] = h
+        g_fd.append((prob.fun(z + e) - prob.fun(z - e)) / (2 * h))
+        j_fd.append((prob.cons(z + e) - prob.cons(z - e)) / (2 * h))
+    g, J = prob.grad(z), prob.cons_jac(z)
+    assert J.shape == (3 * len(POINTS), z.size)
+    np.testing.assert_allclose(g, g_fd, rtol=1e-6, atol=1e-8 * np.abs(g).max())
+    np.testing.assert_allclose(J, np.array(j_fd).T, rtol=1e-5, atol=1e-7 * np.abs(J).max())
+
+
+# --- loaded synthesis ---------------------------------------------------------------------------
+
+@pytest.mark.parametrize("force", [(0.0, -500.0), (0.0, 500.0)])     # follower in tension / compression
+def test_loaded_solution_margins_match_independent_statics(force):
+    lc = load_case(tau_max=300.0, force=force)                              # the exact mechanism needs ~400 in-lbf
+    assert independent_margins(TRUTH, POINTS, lc)[:, 0].min() < 0
+    res = synthesize(POINTS, lc, x0=X_NEAR)
+    assert res.success, res.message
+    np.testing.assert_allclose(res.margins, independent_margins(res.x, POINTS, lc), rtol=1e-9, atol=1e-9)
+    assert res.margins.min() == pytest.approx(0.0, abs=1e-7)   # the torque limit binds
+    assert res.fun > 1e-8                                      # at the price of pose accuracy
+    assert res.multipliers.shape == (len(POINTS), 3) and res.multipliers.max() > 0
+    assert_feasible_if_success(res, POINTS, lc)
+
+
+def test_exact_and_fd_jacobians_reach_the_same_design():
+    lc = load_case(tau_max=300.0)
+    a, b = synthesize(POINTS, lc, x0=X_NEAR), synthesize(POINTS, lc, x0=X_NEAR, jac="fd")
+    assert a.success and b.success
+    np.testing.assert_allclose(a.x, b.x, atol=1e-4)
+
+
+def test_impossible_torque_limit_is_reported():
+    res = synthesize(POINTS, load_case(tau_max=1e-3), x0=X_NEAR)
+    assert not res.success
+    assert "torque (eq 18)" in res.message and "pose" in res.message
+    assert np.all(np.isfinite(res.x)) and not np.isnan(res.margins).any()
+
+
+@settings(max_examples=12, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(st.lists(st.floats(-0.6, 0.6), min_size=8, max_size=8), st.floats(300.0, 3000.0))
+def test_every_success_is_feasible(dx, tau_max):
+    lc = load_case(tau_max=tau_max)
+    res = synthesize(POINTS, lc, x0=TRUTH + np.array(dx))
+    assert np.isfinite(res.fun) and not np.isnan(res.margins).any()
+    assert isinstance(res.success, bool) and res.message
+    assert_feasible_if_success(res, POINTS, lc)
+
+
+def test_lockup_is_infeasible_never_nan():
+    x = TRUTH.copy()
+    x[4:6] = x[6:8] + 2.0 * (x[6:8] - x[2:4])                  # b0 on the line a1 b1: lock-up in pose 1
+    prob = syn._prepare(POINTS, load_case(), x0=x)
+    res = prob.result(x, None, "probe")
+    assert not res.success and "lock-up" in res.message and "pose(s) [1" in res.message
+    assert res.margins[0].min() < -1e10 and not np.isnan(res.margins).any()
+    prob.D = prob.D.copy()
+    prob.D[0] = np.eye(3)                                        # exactly collinear: non-finite margins
+    x[2:8] = [1.0, 0.0, 5.0, 0.0, 3.0, 0.0]
+    with np.errstate(all="ignore"):
+        raw = constraint_margins(x, prob.D, prob.q, load_case())
+    assert not np.isfinite(raw[0]).all()
+    res = prob.result(x, None, "probe")
+    assert not res.success and "lock-up" in res.message and np.isneginf(res.margins[0]).any()
+    assert not np.isnan(res.margins).any()
+    assert np.all(np.isfinite(prob.cons(x[prob.free]))) and np.all(np.isfinite(prob.cons_jac(x[prob.free])))
+    out = synthesize(POINTS, load_case(), x0=x)                  # starting there raises nothing
+    assert np.isfinite(out.fun) and not np.isnan(out.margins).any()
+    assert_feasible_if_success(out, POINTS, load_case())
+
+
+def test_scipy_error_is_wrapped(monkeypatch):
+    def boom(*a, **k):
+        raise RuntimeError("solver exploded")
+    monkeypatch.setattr(syn, "minimize", boom)
+    res = synthesize(POINTS, load_case(), x0=X_NEAR)
+    assert not res.success and "RuntimeError" in res.message and "solver exploded" in res.message
+    np.testing.assert_array_equal(res.x, X_NEAR)
+
+
+def test_yield_strength_warns_euler_only():
+    lc = load_case().__class__(force=(0, -500), tau_max=2000, delta_max=0.02, crank=RoundRod(STEEL, 0.5),
+                               follower=RoundRod(STEEL, 0.25), yield_strength=36e3)
+    with pytest.warns(UserWarning, match="Euler"):
+        synthesize(POINTS, lc, x0=X_NEAR, options={"maxiter": 2})
+
+
+# --- bad input ----------------------------------------------------------------------------------
+
+@pytest.mark.parametrize("kwargs, match", [
+    (dict(points=POINTS[:1]), "points"),
+    (dict(points=np.where(np.arange(42).reshape(7, 3, 2) == 5, np.nan, POINTS)), "points"),
+    (dict(x0=np.zeros(7)), "x0"),
+    (dict(x0=[np.inf] + [0] * 7), "x0"),
+    (dict(fixed={"a9x": 1.0}), "fixed"),
+    (dict(fixed={"a0x": 1.0, 0: 2.0}), "fixed"),
+    (dict(fixed={k: 0.0 for k in COORDINATES}), "fixed"),
+    (dict(fixed=[1, 2]), "fixed"),
+    (dict(bounds=[(0, 1)] * 7), "bounds"),
+    (dict(bounds=[(1, 0)] * 8), "bounds"),
+    (dict(method="nope"), "method"),
+    (dict(method="BFGS", load_case=load_case()), "method"),
+    (dict(jac="magic"), "jac"),
+    (dict(displacements="projective"), "displacements"),
+    (dict(load_case="heavy"), "load_case"),
+    (dict(options=3), "options"),
+])
+def test_bad_input_raises(kwargs, match):
+    kw = dict(points=POINTS, x0=X_NEAR)
+    kw.update(kwargs)
+    with pytest.raises(ValueError, match=match):
+        synthesize(**kw)
+
+
+def test_default_x0_runs():
+    res = synthesize(POINTS)
+    assert isinstance(res, SynthesisResult) and np.isfinite(res.fun)
+
+
+# --- sweep --------------------------------------------------------------------------------------
+
+VALUES = np.linspace(-0.3, 0.3, 5)
+
+
+def test_sweep_lockstep_equals_sequential_and_process_pool():
+    lc = load_case(tau_max=300.0)
+    lock = sweep(POINTS, lc, VALUES, X_NEAR)
+    seq = sweep(POINTS, lc, VALUES, X_NEAR, vectorized=False)
+    with ProcessPoolExecutor(2) as ex:
+        par = sweep(POINTS, lc, VALUES, X_NEAR, executor=ex)
+    assert isinstance(lock, SweepResult) and lock.coordinate == "a0x"
+    np.testing.assert_array_equal(lock.x[:, 0], VALUES)
+    for other in (seq, par):
+        np.testing.assert_allclose(other.x, lock.x, rtol=0, atol=1e-12)
+        np.testing.assert_allclose(other.fun, lock.fun, rtol=1e-12, atol=1e-300)
+        np.testing.assert_array_equal(other.success, lock.success)
+    assert lock.success.all()
+    for r in lock.results:
+        assert_feasible_if_success(r, POINTS, lc)
+
+
+def test_sweep_submit_only_executor_and_continuation():
+    class SubmitOnly:
+        def __init__(self, ex):
+            self.ex = ex
+
+        def submit(self, fn, *args):
+            return self.ex.submit(fn, *args)
+
+    with ThreadPoolExecutor(2) as ex:
+        sub = sweep(POINTS, None, VALUES, X_NEAR, coordinate="b0y", executor=SubmitOnly(ex))
+    cont = sweep(POINTS, None, VALUES, X_NEAR, coordinate=5, continuation=True)
+    assert sub.coordinate == cont.coordinate == "b0y"
+    np.testing.assert_array_equal(sub.x[:, 5], VALUES)
+    assert sub.success.all() and cont.success.all()
+    np.testing.assert_allclose(sub.fun, cont.fun, atol=1e-8)
+
+
+def test_sweep_loci_and_best():
+    res = sweep(POINTS, None, VALUES, X_NEAR)
+    loci = res.loci()
+    assert set(loci) == {"a0", "a1", "b0", "b1"} and all(v.shape == (5, 2) for v in loci.values())
+    np.testing.assert_array_equal(loci["a0"][:, 0], VALUES)
+    best = res.best()
+    assert best.fun == res.fun.min() and best.x[0] == pytest.approx(0.0)    # the truth has a0x = 0
+    bad = sweep(POINTS, load_case(tau_max=1e-3), VALUES[:2], X_NEAR, options={"maxiter": 30})
+    assert not bad.success.any() and bad.loci()["a1"].shape == (0, 2)
+    with pytest.raises(ValueError, match="no solve"):
+        bad.best()
+
+
+@pytest.mark.parametrize("kwargs, match", [
+    (dict(values=[[0.0, 1.0]]), "values"),
+    (dict(values=[]), "values"),
+    (dict(coordinate="c0x"), "coordinate"),
+    (dict(coordinate=8), "coordinate"),
+    (dict(fixed={"a0x": 1.0}), "fixed"),
+    (dict(continuation=True, executor=ThreadPoolExecutor(1)), "executor"),
+    (dict(executor=object()), "executor"),
+    (dict(x0=np.zeros(3)), "x0"),
+    (dict(method="nope"), "method"),
+])
+def test_sweep_bad_input(kwargs, match):
+    kw = dict(points=POINTS, load_case=None, values=VALUES, x0=X_NEAR)
+    kw.update(kwargs)
+    with pytest.raises(ValueError, match=match):
+        sweep(**kw)
+
+
+def test_constraint_names_order():
+    assert CONSTRAINT_NAMES[0].startswith("torque") and "21" in CONSTRAINT_NAMES[1] and "25" in CONSTRAINT_NAMES[2]
