@@ -14,6 +14,11 @@ from .objective import (constant_length_residuals, constraint_jacobian, constrai
 from .poses import (displacement_matrices, points_from_xytheta, rigid_displacements, rigidity_defect,
                     validate_points)
 from .statics import LockupError, StaticLoads, static_loads
+from .kinematics import GRASHOF_TYPES, FourBar
+from .synthesis import SweepResult, SynthesisResult, sweep, synthesize
+from .burmester import center_point_curve, circle_point_for, dyad_for_center, exact_dyads
+from .selection import SelectionResult, select
+from .integrated import IntegratedResult, integrated_synthesis, pose_error
 
 __version__ = "0.1.0"
 
@@ -23,5 +28,8 @@ __all__ = [
     "solid_round_second_moment", "constant_length_residuals", "constraint_jacobian",
     "constraint_margins", "objective", "objective_gradient", "displacement_matrices",
     "points_from_xytheta", "rigid_displacements", "rigidity_defect", "validate_points",
-    "LockupError", "StaticLoads", "static_loads",
+    "LockupError", "StaticLoads", "static_loads", "GRASHOF_TYPES", "FourBar", "SweepResult",
+    "SynthesisResult", "sweep", "synthesize", "center_point_curve", "circle_point_for",
+    "dyad_for_center", "exact_dyads", "SelectionResult", "select", "IntegratedResult",
+    "integrated_synthesis", "pose_error",
 ]
