@@ -8,6 +8,7 @@ eq 3, and evaluates every pose in one vectorized call of the generated code
 import numpy as np
 
 from ._generated import constraints as _gc
+from ._generated import elastic as _ge
 from ._generated import motion as _gm
 from .poses import d_entries
 
@@ -49,18 +50,38 @@ def _params(load_case):
             lc.follower.second_moment)
 
 
+def _johnson_poses(xs, ds, load_case):
+    """Poses whose follower is shorter than Johnson's slenderness limit (only with a yield strength)."""
+    fo = load_case.follower
+    L = _gc.follower_length(*xs, *ds)
+    r = np.sqrt(fo.second_moment / fo.area)
+    return L / r < _ge.johnson_slenderness_limit(fo.E, load_case.yield_strength)
+
+
+def _johnson_args(q, load_case):
+    f, fo = load_case.force, load_case.follower
+    return (q[:, 0], q[:, 1], f[0], f[1], fo.E, fo.second_moment, fo.area, load_case.yield_strength)
+
+
 def constraint_margins(X, D, q, load_case):
     """Margins of constraints 18, 21, 25 at every pose: shape (..., N, 3), feasible where >= 0.
 
     ``q`` (N, 2) is the load point in each pose. The margins are ``1 - (T/tau_max)^2``,
-    ``1 - R_b L_f^2 / (pi^2 E_f I_f)`` (compression only: a follower in tension gets >= 1) and
-    ``1 - (delta/delta_max)^2`` with delta the crank-tip deflection of eq 22. Euler buckling only;
-    :mod:`fourbar.synthesis` adds Johnson's formula when the load case has a yield strength.
+    ``1 - R_b / P_cr`` (eq 21 as ``1 - R_b L_f^2 / (pi^2 E_f I_f)``; compression only: a follower
+    in tension gets >= 1) and ``1 - (delta/delta_max)^2`` with delta the crank-tip deflection of
+    eq 22. ``P_cr`` is Euler's load (eq 19); when the load case has a ``yield_strength``, poses
+    whose follower is shorter than Johnson's slenderness limit use Johnson's load instead (the
+    paper's section 9 suggests it; the two curves meet tangentially at the limit).
     """
     xs, ds = _split(X, D)
     q = np.asarray(q, dtype=float)
     f = load_case.force
-    return _gc.constraint_margins(*xs, *ds, q[:, 0], q[:, 1], f[0], f[1], *_params(load_case))
+    out = _gc.constraint_margins(*xs, *ds, q[:, 0], q[:, 1], f[0], f[1], *_params(load_case))
+    if load_case.yield_strength is not None:
+        short = _johnson_poses(xs, ds, load_case)
+        cj = _gc.johnson_buckling_margin(*xs, *ds, *_johnson_args(q, load_case))
+        out[..., 1] = np.where(short, cj, out[..., 1])
+    return out
 
 
 def constraint_jacobian(X, D, q, load_case):
@@ -68,4 +89,9 @@ def constraint_jacobian(X, D, q, load_case):
     xs, ds = _split(X, D)
     q = np.asarray(q, dtype=float)
     f = load_case.force
-    return _gc.constraint_margins_jacobian(*xs, *ds, q[:, 0], q[:, 1], f[0], f[1], *_params(load_case))
+    out = _gc.constraint_margins_jacobian(*xs, *ds, q[:, 0], q[:, 1], f[0], f[1], *_params(load_case))
+    if load_case.yield_strength is not None:
+        short = _johnson_poses(xs, ds, load_case)
+        gj = _gc.johnson_buckling_margin_gradient(*xs, *ds, *_johnson_args(q, load_case))
+        out[..., 1, :] = np.where(short[..., None], gj, out[..., 1, :])
+    return out

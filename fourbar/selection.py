@@ -21,21 +21,21 @@ then block 4, minimum perimeter (sum of the four link lengths), orders the survi
 optionally ``defects``: branch/order defects (`FourBar.crank_angles`) checked in perimeter
 order, the first clean candidate being selected.
 
-Appendix 2, literally. ``cell`` holds the rows (a0, a1, b0, b1) left by the Grashof loop (row 0
-is the ``(inf inf inf inf)`` seed, hence ``i`` from 1); ``CRANK`` is the one continuous
-fixed-pivot locus, ``CRANK_j = a0_j`` and ``CRANK_{j+end/2} = b0_j``. For each row and each j,
-``continue if cell_i,0 = CRANK_j`` skips the rest of that j-iteration (MathCAD's ``continue``
-acts on the innermost loop), and otherwise ``M1 <- inf if cell_i,2 = CRANK_{j+end/2}`` voids the
-row. So a row is voided iff, for some j, its follower fixed pivot is ``b0_j`` while its crank
-fixed pivot is not ``a0_j``: every pair whose follower is a b-dyad must have as crank the a-dyad
-of the SAME sweep point (the sweep's own solution); pairs whose follower is an a-dyad pass
-untouched (a-a pairs and b-crank/a-follower pairs, including the sweep solution turned around).
-Voided rows stay in the matrix as inf rows, so the perimeter loop never picks them.
-``appendix2="literal"`` (default) implements exactly this, comparing coordinates as the loop
-does (for distinct pivots: by dyad identity); ``"counterpart"`` the other reading (drop only the sweep point's
-own pair with roles swapped, ``(b_j, a_j)``; self pairs go in ``distinct``); ``"same-point"``
-keeps only the sweep solutions ``(a_j, b_j)`` (the only pairs whose elastic constraints the
-sweep checked); ``"none"`` switches block 2 off.
+Appendix 2, literally. ``cell``: the rows (a0, a1, b0, b1) left by the Grashof loop (row 0 is
+the ``(inf inf inf inf)`` seed, hence ``i`` from 1); ``CRANK``: the one continuous fixed-pivot
+locus, ``CRANK_j = a0_j``, ``CRANK_{j+end/2} = b0_j`` (``end`` = 2M). For each row and each j,
+``continue if cell_i,0 = CRANK_j`` skips the rest of that j-iteration only (MathCAD's
+``continue`` acts on the innermost loop); otherwise ``M1 <- inf if cell_i,2 = CRANK_{j+end/2}``
+voids the row (it stays as an inf row, so the perimeter loop never picks it). A row is voided
+iff for some j its follower fixed pivot is ``b0_j`` and its crank fixed pivot is not ``a0_j``:
+a b-dyad follower must come with the a-dyad of the SAME sweep point as crank (the sweep's own
+solution); rows whose follower is an a-dyad pass untouched (a-a pairs, and b-crank/a-follower
+pairs including a sweep solution turned round). The paper's pick is such a pair: its crank
+pivot (5.82, 3.571) lies off the swept a0x = -2..2, its follower pivot (1.5, -0.829) on it.
+``appendix2="literal"`` (default) is exactly this, comparing coordinates as the loop does;
+``"counterpart"`` the other reading (drop only ``(b_j, a_j)``, the sweep point's own pair with
+roles swapped; self pairs go to ``distinct``); ``"same-point"`` keeps only the sweep solutions
+``(a_j, b_j)`` (the only pairs whose elastic constraints the sweep checked); ``"none"``: off.
 """
 from __future__ import annotations
 
@@ -69,10 +69,9 @@ class SelectionResult:
     pair : tuple of int or None
         (crank dyad, follower dyad); dyad k < M is the a-dyad of sweep point k, else the b-dyad
         of sweep point k - M (`dyad_label`).
-    link_lengths : dict or None
-        ``crank, coupler, follower, ground``.
-    perimeter, grashof_type, transmission_angle_range, objective
-        Of the selected four-bar (objective 26 only when ``points`` were given).
+    link_lengths, perimeter, grashof_type, transmission_angle_range, objective
+        Of the selected four-bar (lengths: dict crank, coupler, follower, ground; objective 26
+        only when ``points`` were given); None when nothing passed.
     counts : dict
         ``"candidates"`` then, per filter applied (`FILTERS` order), how many survived it; a
         filter's input is the previous entry. ``"defects"``: 1 if a clean candidate was found.
@@ -106,8 +105,7 @@ class SelectionResult:
 
     def dyad_label(self, k):
         """``'a[i]'`` or ``'b[i]'``: locus and sweep point (0-based) of dyad ``k``."""
-        m = self.settings["M"]
-        return f"a[{k}]" if k < m else f"b[{k - m}]"
+        return f"a[{k}]" if k < self.settings["M"] else f"b[{k - self.settings['M']}]"
 
     def summary(self):
         """A readable multi-line report: settings, counts per filter, the choice or why none."""
@@ -132,8 +130,12 @@ class SelectionResult:
             mu = self.transmission_angle_range
             lines.append(f"  transmission angle {mu[0]:.2f} .. {mu[1]:.2f} deg" +
                          ("" if self.objective is None else f"; objective 26 = {self.objective:.6g}"))
+            if self.defect_checks:
+                lines.append(f"  ({len(self.defect_checks)} smaller candidate(s) rejected for defects: " +
+                             "; ".join(f"{self.dyad_label(d['crank_dyad'])} -> {self.dyad_label(d['follower_dyad'])} "
+                                       f"{', '.join(d['defects'])}" for d in self.defect_checks[:3]) + ")")
             rows = [dict(zip(self.table, r)) for r in zip(*self.table.values())][:5]
-            lines.append("Smallest perimeters:" if rows else "")
+            lines.append("Smallest perimeters:")
         for r in rows:
             extra = "".join(f"; {k} {r[k]}" for k in ("miss", "defects") if k in r)
             obj = "" if not np.isfinite(r["objective"]) else f", obj {r['objective']:.4g}"
@@ -163,11 +165,8 @@ def _inputs(a0, a1, b0, b1, grashof, mu_min, mu_max, points, objective_limit, ap
 
 
 def candidate_pairs(m, read_as_one_locus=True):
-    """Index arrays (crank, follower) of the candidate dyad pairs for ``m`` sweep points.
-
-    One locus: every ordered pair of distinct dyads of the 2m (``k * 2m + l`` order). Otherwise
-    the original two-locus reading: crank from the a-locus, follower from the b-locus (m^2 pairs).
-    """
+    """(crank, follower) dyad indices of the candidates for ``m`` sweep points: every ordered pair of
+    distinct dyads of the 2m; not ``read_as_one_locus``: a-dyad crank, b-dyad follower (m^2 pairs)."""
     if read_as_one_locus:
         c, f = np.divmod(np.arange(4 * m * m), 2 * m)
         keep = c != f
@@ -191,13 +190,11 @@ def _appendix2_keep(c, f, fixed, mode):
 
 def _appendix2_loop(row, CRANK):
     """Appendix 2 for ONE row (a0, a1, b0, b1), transcribed loop by loop (for select_bruteforce)."""
-    half = len(CRANK) // 2
-    M1 = row
+    half, M1 = len(CRANK) // 2, row
     for j in range(half):
-        if np.array_equal(row[0], CRANK[j]):
+        if np.array_equal(row[0], CRANK[j]):                # continue if cell_i,0 = CRANK_j
             continue
-        if np.array_equal(row[2], CRANK[j + half]):
-            M1 = None  # (inf inf inf inf)
+        M1 = None if np.array_equal(row[2], CRANK[j + half]) else M1   # M1 <- (inf ...) if ...
     return M1 is not None
 
 
@@ -224,18 +221,16 @@ class _Pairs:
         arm = np.hypot(*(mv - fx).T)
         self.L = np.stack([arm[c], np.hypot(*(mv[f] - mv[c]).T), arm[f], np.hypot(*(fx[f] - fx[c]).T)], 1)
         self.P = self.L[:, 0] + self.L[:, 1] + self.L[:, 2] + self.L[:, 3]
-        scale = 1.0 + np.maximum(np.abs(fx).max(1)[c], np.abs(fx).max(1)[f])
-        scale = np.maximum(scale, 1.0 + np.maximum(np.abs(mv).max(1)[c], np.abs(mv).max(1)[f]))
+        big = np.maximum(np.abs(fx).max(1), np.abs(mv).max(1))   # FourBar's zero-length tolerance
+        scale = 1.0 + np.maximum(big[c], big[f])
         self.nondegenerate = (c != f) & np.all(self.L > 1e-12 * scale[:, None], axis=1)
 
     def X(self, idx):
         c, f = self.c[idx], self.f[idx]
         return np.concatenate([self.fixed[c], self.moving[c], self.fixed[f], self.moving[f]], 1)
 
-    def objective(self, idx):
-        if self.D is None:
-            return np.full(len(idx), np.nan)
-        return _objective26(self.X(idx), self.D)
+    def objective(self, idx):  # objective 26 of each pair, recomputed from its own X (vectorized)
+        return np.full(len(idx), np.nan) if self.D is None else _objective26(self.X(idx), self.D)
 
     def rows(self, idx, extra=None):
         """Table columns for pair indices ``idx`` (and extra columns)."""
@@ -260,28 +255,28 @@ def _defects(fourbar, D):
     return ca.defects + (("unreachable pose",) if not np.all(np.isfinite(ca.residual)) else ())
 
 
-def _finish(pairs, counts, order, removed_by, near, checks, settings):
+def _result(pairs, counts, order, settings, removed_by=None, near=(), checks=()):
+    checks = tuple({"crank_dyad": int(pairs.c[k]), "follower_dyad": int(pairs.f[k]), "perimeter": float(pairs.P[k]),
+                    "defects": d} for k, d in checks)
     table = pairs.rows(order[:_TABLE_ROWS])
     if removed_by is not None:
-        return SelectionResult(None, None, None, None, None, None, None, counts, table, removed_by,
-                               tuple(near), tuple(checks), settings)
-    r = pairs.rows(order[:1])
-    c, f = int(r["crank_dyad"][0]), int(r["follower_dyad"][0])
-    mech = {"a0": pairs.fixed[c].copy(), "a1": pairs.moving[c].copy(),
-            "b0": pairs.fixed[f].copy(), "b1": pairs.moving[f].copy()}
-    obj = float(r["objective"][0])
-    return SelectionResult(mech, (c, f), {k: float(r[k][0]) for k in _COLUMNS[2:6]}, float(r["perimeter"][0]),
-                           r["grashof"][0], (float(r["mu_min"][0]), float(r["mu_max"][0])),
-                           None if np.isnan(obj) else obj, counts, table, None, (), tuple(checks), settings)
+        return SelectionResult(None, None, None, None, None, None, None, counts, table, removed_by, tuple(near),
+                               checks, settings)
+    r = {k: v[0] for k, v in table.items()}
+    c, f = int(r["crank_dyad"]), int(r["follower_dyad"])
+    mech = {k: v.copy() for k, v in zip(("a0", "a1", "b0", "b1"),
+                                        (pairs.fixed[c], pairs.moving[c], pairs.fixed[f], pairs.moving[f]))}
+    return SelectionResult(mech, (c, f), {k: float(r[k]) for k in _COLUMNS[2:6]}, float(r["perimeter"]), r["grashof"],
+                           (float(r["mu_min"]), float(r["mu_max"])), None if np.isnan(r["objective"]) else
+                           float(r["objective"]), counts, table, None, (), checks, settings)
 
 
 def _near(pairs, idx, miss, extra=None):
     """The best few of ``idx`` by ``miss`` (then perimeter), as row dicts."""
     pick = np.lexsort((pairs.P[idx], miss))[:_NEAR]
-    best = idx[pick]
-    rows = pairs.rows(best, {"miss": np.round(np.asarray(miss)[pick], 6)})
+    rows = pairs.rows(idx[pick], {"miss": np.round(np.asarray(miss)[pick], 6)})
     out = [dict(zip(rows, vals)) for vals in zip(*rows.values())]
-    for r, k in zip(out, best):
+    for r, k in zip(out, idx[pick]):
         r.update((extra or {}).get(int(k), {}))
     return out
 
@@ -295,8 +290,7 @@ def select(a0, a1, b0, b1, grashof="crank-rocker", mu_min=40, mu_max=140, points
     a0, a1, b0, b1 : array_like, shape (M, 2)
         Pivot loci of the sweep (e.g. ``fourbar.synthesis.sweep(...).loci()``).
     grashof : str or None
-        Required Grashof type, one of `fourbar.kinematics.GRASHOF_TYPES`, crank = first dyad;
-        None: any type.
+        Required type, one of `fourbar.kinematics.GRASHOF_TYPES` (crank = first dyad); None: any.
     mu_min, mu_max : float
         Transmission-angle limits (deg) over the crank's motion; the paper: 40, 140.
     points : array_like (N, 3, 2), optional
@@ -333,57 +327,48 @@ def select(a0, a1, b0, b1, grashof="crank-rocker", mu_min=40, mu_max=140, points
                     check_defects=bool(check_defects and pts is not None), objective_limit=limit, appendix2=appendix2)
     idx = np.arange(len(pairs.c))
     counts = {"candidates": int(idx.size)}
-    L = lambda i: pairs.L[i].T  # noqa: E731
 
     def grashof_test(i):
-        keep = np.ones(i.size, bool) if grashof is None else grashof_type_codes(*L(i)) == GRASHOF_TYPES.index(grashof)
-        return keep, (lambda: _grashof_miss(pairs.L[i], grashof))
+        if grashof is None:
+            return np.ones(i.size, bool), lambda: np.zeros(i.size)
+        code = grashof_type_codes(*pairs.L[i].T)
+        return code == GRASHOF_TYPES.index(grashof), lambda: _grashof_miss(pairs.L[i], grashof)
 
     def transmission_test(i):
-        lo, hi = transmission_angle_extremes(*L(i))
+        lo, hi = transmission_angle_extremes(*pairs.L[i].T)
         miss = np.nan_to_num(np.maximum(mu_min - lo, 0) + np.maximum(hi - mu_max, 0), nan=360.0)
-        return miss == 0, (lambda: miss)
+        return miss == 0, lambda: miss
 
     def objective_test(i):
         obj = pairs.objective(i)
-        return obj <= limit, (lambda: obj - limit)
+        return obj <= limit, lambda: obj - limit
 
     tests = [("distinct", lambda i: (pairs.nondegenerate[i], lambda: -pairs.L[i].min(1) / pairs.P[i])),
              ("grashof", grashof_test),
              ("appendix2", lambda i: (_appendix2_keep(pairs.c[i], pairs.f[i], pairs.fixed, appendix2),
                                       lambda: pairs.P[i])),
-             ("transmission", transmission_test)]
-    if limit is not None:
-        tests.append(("objective", objective_test))
+             ("transmission", transmission_test)] + ([("objective", objective_test)] if limit is not None else [])
     for name, test in tests:
         keep, miss = test(idx)
-        if idx.size and not keep.any():
-            counts[name] = 0
-            return _finish(pairs, counts, idx[:0], name, _near(pairs, idx, miss()), (), settings)
+        counts[name] = int(keep.sum())
+        if not counts[name]:
+            return _result(pairs, counts, idx[:0], settings, name, _near(pairs, idx, miss()))
         idx = idx[keep]
-        counts[name] = int(idx.size)
     order = idx[np.lexsort((pairs.f[idx], pairs.c[idx], pairs.P[idx]))]  # block 4: minimum perimeter
     checks = []
-    if settings["check_defects"] and order.size:
+    if settings["check_defects"]:
         for k in order:
-            fb = FourBar(*pairs.X([k])[0].reshape(4, 2), coupler_points=pts[0])
-            found = _defects(fb, D)
+            found = _defects(FourBar(*pairs.X([k])[0].reshape(4, 2), coupler_points=pts[0]), D)
             if not found:
                 break
             checks.append((int(k), found))
         counts["defects"] = int(len(checks) < order.size)
-        done = {k for k, _ in checks}
         if not counts["defects"]:
             extra = {k: {"defects": ", ".join(d)} for k, d in checks}
-            return _finish(pairs, counts, order[:0], "defects",
-                           _near(pairs, order, np.arange(order.size), extra), _check_rows(pairs, checks), settings)
-        order = np.array([k for k in order if k not in done], dtype=int)
-    return _finish(pairs, counts, order, None, (), _check_rows(pairs, checks), settings)
-
-
-def _check_rows(pairs, checks):
-    return [{"crank_dyad": int(pairs.c[k]), "follower_dyad": int(pairs.f[k]), "perimeter": float(pairs.P[k]),
-             "defects": d} for k, d in checks]
+            return _result(pairs, counts, order[:0], settings, "defects",
+                           _near(pairs, order, np.arange(order.size), extra), checks)
+        order = order[len(checks):]
+    return _result(pairs, counts, order, settings, checks=checks)
 
 
 def select_bruteforce(a0, a1, b0, b1, grashof="crank-rocker", mu_min=40, mu_max=140, points=None,
@@ -399,50 +384,44 @@ def select_bruteforce(a0, a1, b0, b1, grashof="crank-rocker", mu_min=40, mu_max=
     m = len(loci["a0"])
     fixed, moving = np.concatenate([loci["a0"], loci["b0"]]), np.concatenate([loci["a1"], loci["b1"]])
     D = None if pts is None else displacement_matrices(pts)
+
+    def stages(c, f):  # yields each filter's verdict in order; stops at the first failure
+        try:
+            fb = FourBar(fixed[c], moving[c], fixed[f], moving[f])
+        except ValueError:
+            yield "distinct", False
+            return
+        lo, hi = fb.transmission_angle_range()
+        checks = [("distinct", lambda: True), ("grashof", lambda: grashof is None or fb.grashof_type == grashof),
+                  ("appendix2", lambda: _appendix2_loop((fixed[c], moving[c], fixed[f], moving[f]), fixed)
+                   if appendix2 == "literal" else bool(_appendix2_keep(c, f, fixed, appendix2))),
+                  ("transmission", lambda: mu_min <= lo and hi <= mu_max)]
+        if limit is not None:
+            x = np.concatenate([fb.a0, fb.a1, fb.b0, fb.b1])
+            checks.append(("objective", lambda: float(_objective26(x, D)) <= limit))
+        for name, check in checks:
+            ok = bool(check())
+            yield name, ok
+            if not ok:
+                return
+        L = fb.link_lengths
+        survivors.append((L["crank"] + L["coupler"] + L["follower"] + L["ground"], c, f, fb))
+
     names = ["distinct", "grashof", "appendix2", "transmission"] + (["objective"] if limit is not None else [])
-    passed = dict.fromkeys(names, 0)
-    survivors, n = [], 0
+    counts, survivors = {"candidates": 0, **dict.fromkeys(names, 0)}, []
     for c in range(2 * m if read_as_one_locus else m):
         for f in (range(2 * m) if read_as_one_locus else range(m, 2 * m)):
-            if c == f:
-                continue
-            n += 1
-            try:
-                fb = FourBar(fixed[c], moving[c], fixed[f], moving[f])
-            except ValueError:
-                continue
-            passed["distinct"] += 1
-            if grashof is not None and fb.grashof_type != grashof:
-                continue
-            passed["grashof"] += 1
-            if appendix2 == "literal":
-                ok = _appendix2_loop((fixed[c], moving[c], fixed[f], moving[f]), fixed)
-            else:
-                ok = bool(_appendix2_keep(c, f, fixed, appendix2))
-            if not ok:
-                continue
-            passed["appendix2"] += 1
-            lo, hi = fb.transmission_angle_range()
-            if not (mu_min <= lo and hi <= mu_max):
-                continue
-            passed["transmission"] += 1
-            if limit is not None:
-                if float(_objective26(np.concatenate([fb.a0, fb.a1, fb.b0, fb.b1]), D)) > limit:
-                    continue
-                passed["objective"] += 1
-            L = fb.link_lengths
-            survivors.append((L["crank"] + L["coupler"] + L["follower"] + L["ground"], c, f, fb))
-    counts = {"candidates": n}
-    for name in names:
-        counts[name] = passed[name]
-        if passed[name] == 0:
-            return None, counts
-    survivors.sort(key=lambda s: s[:3])
+            if c != f:
+                counts["candidates"] += 1
+                for name, ok in stages(c, f):
+                    counts[name] += ok
+    for k, name in enumerate(names):
+        if counts[name] == 0:
+            return None, {n: counts[n] for n in ["candidates"] + names[:k + 1]}
+    survivors.sort(key=lambda t: t[:3])
     if check_defects and pts is not None:
-        for _, c, f, fb in survivors:
-            if not _defects(FourBar(fb.a0, fb.a1, fb.b0, fb.b1, coupler_points=pts[0]), D):
-                counts["defects"] = 1
-                return (c, f), counts
-        counts["defects"] = 0
-        return None, counts
+        clean = next((t[1:3] for t in survivors if not _defects(FourBar(
+            t[3].a0, t[3].a1, t[3].b0, t[3].b1, coupler_points=pts[0]), D)), None)
+        counts["defects"] = int(clean is not None)
+        return clean, counts
     return survivors[0][1:3], counts

@@ -160,9 +160,9 @@ def _snapshot(lc, X, D, q):
     """The load case with its section properties computed once (``LoadCase`` re-derives and
     re-validates them on every access, which would dominate the solver callbacks); checked to give
     the same margins as ``lc`` at X, else ``lc`` itself."""
-    rod = lambda r: SimpleNamespace(E=r.E, second_moment=r.second_moment)  # noqa: E731
+    rod = lambda r: SimpleNamespace(E=r.E, second_moment=r.second_moment, area=r.area)  # noqa: E731
     fast = SimpleNamespace(force=lc.force, tau_max=lc.tau_max, delta_max=lc.delta_max,
-                           crank=rod(lc.crank), follower=rod(lc.follower))
+                           crank=rod(lc.crank), follower=rod(lc.follower), yield_strength=lc.yield_strength)
     try:
         with np.errstate(all="ignore"):
             same = np.array_equal(constraint_margins(X, D, q, fast), constraint_margins(X, D, q, lc), equal_nan=True)
@@ -294,9 +294,6 @@ def _prepare(points, load_case=None, x0=None, bounds=None, fixed=None, method="S
     pts = validate_points(points, "points", min_poses=2)
     if load_case is not None and not isinstance(load_case, LoadCase):
         raise ValueError(f"load_case must be a fourbar.LoadCase or None, got {type(load_case).__name__}")
-    if load_case is not None and load_case.yield_strength is not None:
-        warnings.warn("synthesize uses Euler's buckling limit (eq 21) only; load_case.yield_strength "
-                      "(Johnson's formula) is ignored here", UserWarning, stacklevel=3)
     if displacements not in ("affine", "rigid"):
         raise ValueError(f"displacements must be 'affine' (eq 3) or 'rigid', got {displacements!r}")
     if jac not in ("exact", "fd"):
@@ -331,7 +328,8 @@ def synthesize(points, load_case=None, x0=None, bounds=None, fixed=None, method=
     by SQP (scipy's SLSQP, the paper's method). The constraints are the dimensionless margins of
     :func:`fourbar.constraint_margins` with the load at ``q_j = points[j, 1]``; eq 21 acts in
     compression only (a follower in tension gets a margin >= 1, it cannot buckle). Euler's
-    eq 19 is used; a load case's ``yield_strength`` is ignored (with a warning).
+    eq 19 is used, or Johnson's formula for short followers when the load case has a
+    ``yield_strength`` (see :func:`fourbar.constraint_margins`).
 
     Parameters
     ----------

@@ -175,8 +175,22 @@ def test_transmission_range_property(spec):
     assert lo - 1e-5 <= mu.min() and mu.max() <= hi + 1e-5  # mu ~ sqrt(rounding) at toggles
     if m.crank_fully_rotates and 1 < lo and hi < 179:  # dead centres, not toggles: mu quadratic there
         assert mu.min() == pytest.approx(lo, abs=1e-3) and mu.max() == pytest.approx(hi, abs=1e-3)
-    else:  # extremes at toggles (mu ~ sqrt of the angle step there, e.g. change points): looser
-        assert mu.min() == pytest.approx(lo, abs=3.0) and mu.max() == pytest.approx(hi, abs=3.0)
+    else:
+        # Extremes at toggles, where mu ~ sqrt(angle step): a grid cannot resolve them, so add the
+        # exact crank angles of the reachable limits of d = |a1 - b0| (law of cosines, computed
+        # here independently) nudged inside by a hair, and compare there.
+        r, c, f, g = (m.link_lengths[k] for k in ("crank", "coupler", "follower", "ground"))
+        ground = np.arctan2(*(m.b0 - m.a0)[::-1])
+        extra = []
+        for d in (max(abs(g - r), abs(c - f)), min(g + r, c + f)):
+            cphi = np.clip((r * r + g * g - d * d) / (2 * r * g), -1, 1)
+            for sgn in (1, -1):
+                for eps in (1e-10, -1e-10, 1e-8, -1e-8):
+                    extra.append(ground + sgn * (np.arccos(cphi) + eps))
+        asm2 = m.assemble(np.array(extra), check=False)
+        mu2 = mu_geometric(m, asm2.a1[asm2.assembled], asm2.b1[asm2.assembled])
+        allmu = np.concatenate([mu, mu2])
+        assert allmu.min() == pytest.approx(lo, abs=0.05) and allmu.max() == pytest.approx(hi, abs=0.05)
 
 
 def test_transmission_extremes_closed_form_and_vectorized():

@@ -126,6 +126,20 @@ def test_vectorized_agrees_with_bruteforce(seed, kwargs):
     assert (res.mechanism is None) == (res.removed_by is not None)
 
 
+def test_agreement_with_poses_objective_limit_and_defects():
+    fb = FourBar(**mechanism(*KNOWN), coupler_points={"p": (1.5, 2.0), "q": (2.0, 2.3), "r": (1.8, 2.8)})
+    points = poses_of(fb, [60, 100, 150, 210, 280])
+    outcomes = set()
+    for seed in range(6):
+        kwargs = dict(points=points, mu_min=30, mu_max=150, objective_limit=50.0)
+        res = select(**random_loci(seed, 7), **kwargs)
+        assert (res.pair, res.counts) == select_bruteforce(**random_loci(seed, 7), **kwargs)
+        outcomes.add(res.removed_by)
+        if res.pair is not None:
+            assert res.objective <= 50.0 and res.counts["defects"] == 1
+    assert {None, "objective", "defects"} <= outcomes     # each branch exercised
+
+
 def test_bruteforce_agreement_finds_selections():
     found = [select(**random_loci(s, 7), mu_min=30, mu_max=150).pair for s in range(6)]
     assert sum(p is not None for p in found) >= 2

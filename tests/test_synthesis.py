@@ -208,11 +208,34 @@ def test_scipy_error_is_wrapped(monkeypatch):
     np.testing.assert_array_equal(res.x, X_NEAR)
 
 
-def test_yield_strength_warns_euler_only():
-    lc = load_case().__class__(force=(0, -500), tau_max=2000, delta_max=0.02, crank=RoundRod(STEEL, 0.5),
-                               follower=RoundRod(STEEL, 0.25), yield_strength=36e3)
-    with pytest.warns(UserWarning, match="Euler"):
-        synthesize(POINTS, lc, x0=X_NEAR, options={"maxiter": 2})
+def test_johnson_buckling_with_a_yield_strength():
+    """With a yield strength, short followers are limited by Johnson's load: the margin equals
+    1 - R_b / P_J from static_loads and johnson_critical_load, its gradient matches finite
+    differences, and a successful synthesis respects it."""
+    from fourbar import johnson_critical_load, johnson_slenderness_limit
+    from fourbar.objective import constraint_jacobian
+    lc = LoadCase(force=(0, -500), tau_max=2000, delta_max=0.02, crank=RoundRod(STEEL, 0.5),
+                  follower=RoundRod(STEEL, 0.25), yield_strength=36e3)
+    D = displacement_matrices(POINTS)
+    X = np.asarray(X_NEAR, float)
+    m = constraint_margins(X, D, POINTS[:, 1], lc)
+    fo = lc.follower
+    a1j = D[:, :2] @ np.append(X[2:4], 1)
+    b1j = D[:, :2] @ np.append(X[6:8], 1)
+    L = np.linalg.norm(b1j - X[4:6], axis=1)
+    assert np.all(L / np.sqrt(fo.second_moment / fo.area) < johnson_slenderness_limit(STEEL, 36e3))
+    Rb = static_loads(X[0:2], a1j, X[4:6], b1j, POINTS[:, 1], lc.force).follower_force
+    PJ = johnson_critical_load(STEEL, fo.second_moment, fo.area, L, 36e3)
+    np.testing.assert_allclose(m[:, 1], 1 - Rb / PJ, rtol=1e-10)
+    assert np.all(PJ < euler_critical_load(STEEL, fo.second_moment, L))
+    J = constraint_jacobian(X, D, POINTS[:, 1], lc)
+    h = 1e-6
+    fd = np.stack([(constraint_margins(X + h * e, D, POINTS[:, 1], lc) - constraint_margins(X - h * e, D, POINTS[:, 1], lc))
+                   / (2 * h) for e in np.eye(8)], axis=-1)
+    np.testing.assert_allclose(J[:, 1], fd[:, 1], rtol=1e-6, atol=1e-8 * np.abs(fd[:, 1]).max())
+    res = synthesize(POINTS, lc, x0=X_NEAR)
+    if res.success:
+        assert res.margins.min() >= -1e-8
 
 
 # --- bad input ----------------------------------------------------------------------------------

@@ -145,3 +145,73 @@ def constraint_margins_jacobian(a0x, a0y, a1x, a1y, b0x, b0y, b1x, b1y, d11, d12
     out[..., 2, 6] = -x49*x69
     out[..., 2, 7] = -x52*x69
     return out
+
+
+def follower_length(a0x, a0y, a1x, a1y, b0x, b0y, b1x, b1y, d11, d12, d13, d21, d22, d23):
+    """Follower length |D b1 - b0| at one pose (decides Euler or Johnson buckling).
+    """
+    a0x, a0y, a1x, a1y, b0x, b0y, b1x, b1y, d11, d12, d13, d21, d22, d23 = _as_arrays(a0x, a0y, a1x, a1y, b0x, b0y, b1x, b1y, d11, d12, d13, d21, d22, d23)
+    out = numpy.empty(_broadcast_shape(a0x, a0y, a1x, a1y, b0x, b0y, b1x, b1y, d11, d12, d13, d21, d22, d23) + ())
+    out[...] = numpy.sqrt((-b0x + b1x*d11 + b1y*d12 + d13)**2 + (-b0y + b1x*d21 + b1y*d22 + d23)**2)
+    return out
+
+
+def johnson_buckling_margin(a0x, a0y, a1x, a1y, b0x, b0y, b1x, b1y, d11, d12, d13, d21, d22, d23, qx, qy, fx, fy, E_f, I_f, A_f, sigma_y):
+    """1 - R_b / P_J at one pose, P_J Johnson's short-column load; shape (...).
+    """
+    a0x, a0y, a1x, a1y, b0x, b0y, b1x, b1y, d11, d12, d13, d21, d22, d23, qx, qy, fx, fy, E_f, I_f, A_f, sigma_y = _as_arrays(a0x, a0y, a1x, a1y, b0x, b0y, b1x, b1y, d11, d12, d13, d21, d22, d23, qx, qy, fx, fy, E_f, I_f, A_f, sigma_y)
+    x0 = a1x*d21 + a1y*d22
+    x1 = a1x*d11 + a1y*d12
+    x2 = -b0x + b1x*d11 + b1y*d12 + d13
+    x3 = -b0y + b1x*d21 + b1y*d22 + d23
+    x4 = x2**2 + x3**2
+    out = numpy.empty(_broadcast_shape(a0x, a0y, a1x, a1y, b0x, b0y, b1x, b1y, d11, d12, d13, d21, d22, d23, qx, qy, fx, fy, E_f, I_f, A_f, sigma_y) + ())
+    out[...] = 1 - 4*numpy.sqrt(x4)*(-fx*(d23 - qy + x0) + fy*(d13 - qx + x1))/(A_f*sigma_y*(x2*(b1x*d21 + b1y*d22 - x0) - x3*(b1x*d11 + b1y*d12 - x1))*(A_f*sigma_y*x4/(numpy.pi**2*E_f*I_f) - 4))
+    return out
+
+
+def johnson_buckling_margin_gradient(a0x, a0y, a1x, a1y, b0x, b0y, b1x, b1y, d11, d12, d13, d21, d22, d23, qx, qy, fx, fy, E_f, I_f, A_f, sigma_y):
+    """Exact gradient of the Johnson buckling margin with respect to X; shape (..., 8).
+    """
+    a0x, a0y, a1x, a1y, b0x, b0y, b1x, b1y, d11, d12, d13, d21, d22, d23, qx, qy, fx, fy, E_f, I_f, A_f, sigma_y = _as_arrays(a0x, a0y, a1x, a1y, b0x, b0y, b1x, b1y, d11, d12, d13, d21, d22, d23, qx, qy, fx, fy, E_f, I_f, A_f, sigma_y)
+    x0 = -b0y + b1x*d21 + b1y*d22 + d23
+    x1 = -b0x + b1x*d11 + b1y*d12 + d13
+    x2 = d11*x0 - d21*x1
+    x3 = a1x*d21 + a1y*d22
+    x4 = -b1x*d21 - b1y*d22 + x3
+    x5 = -x4
+    x6 = a1x*d11 + a1y*d12
+    x7 = -b1x*d11 - b1y*d12 + x6
+    x8 = -x7
+    x9 = (-x0*x8 + x1*x5)**(-1.0)
+    x10 = x9*(-fx*(d23 - qy + x3) + fy*(d13 - qx + x6))
+    x11 = x0**2 + x1**2
+    x12 = numpy.sqrt(x11)
+    x13 = A_f**(-1.0)
+    x14 = sigma_y**(-1.0)
+    x15 = x13*x14
+    x16 = x12*x15*x9
+    x17 = numpy.pi**(-2.0)
+    x18 = E_f**(-1.0)
+    x19 = I_f**(-1.0)
+    x20 = x17*x18*x19
+    x21 = (A_f*sigma_y*x11*x20 - 4)**(-1.0)
+    x22 = 4*x21
+    x23 = x16*x22
+    x24 = d12*x0 - d22*x1
+    x25 = x12**(-1.0)
+    x26 = x15*x25
+    x27 = 2*x12*x20*x21
+    x28 = x10*x22
+    x29 = d11*x1 + d21*x0
+    x30 = d12*x1 + d22*x0
+    out = numpy.empty(_broadcast_shape(a0x, a0y, a1x, a1y, b0x, b0y, b1x, b1y, d11, d12, d13, d21, d22, d23, qx, qy, fx, fy, E_f, I_f, A_f, sigma_y) + (8,))
+    out[..., 0] = 0
+    out[..., 1] = 0
+    out[..., 2] = x23*(-d11*fy + d21*fx + x10*x2)
+    out[..., 3] = x23*(-d12*fy + d22*fx + x10*x24)
+    out[..., 4] = x28*(x1*x26 - x1*x27 + x16*x4)
+    out[..., 5] = x28*(x0*x13*x14*x25 - x0*x27 - x16*x7)
+    out[..., 6] = x28*(2*x12*x17*x18*x19*x21*x29 - x16*(-d11*x5 + d21*x8 + x2) - x26*x29)
+    out[..., 7] = x28*(2*x12*x17*x18*x19*x21*x30 - x16*(-d12*x5 + d22*x8 + x24) - x26*x30)
+    return out

@@ -11,6 +11,8 @@ DENTRIES = (d11, d12, d13, d21, d22, d23)
 qx, qy, fx, fy = sp.symbols("qx qy fx fy", real=True)
 #: Material and limits: crank (E_c, I_c), follower (E_f, I_f), tau_max, delta_max (all positive).
 E_c, I_c, E_f, I_f, tau_max, delta_max = sp.symbols("E_c I_c E_f I_f tau_max delta_max", positive=True)
+#: Follower area and yield strength, for Johnson's short-column formula (paper, section 9).
+A_f, sigma_y_f = sp.symbols("A_f sigma_y", positive=True)
 
 
 def vec(x, y):

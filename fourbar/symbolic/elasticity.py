@@ -13,7 +13,8 @@ Derived from first principles with sympy:
 import sympy as sp
 
 from . import statics
-from .common import E_c, E_f, I_c, I_f, a0x, a0y, a1x, a1y, b0x, b0y, b1x, b1y, delta_max, tau_max
+from .common import (A_f, E_c, E_f, I_c, I_f, a0x, a0y, a1x, a1y, b0x, b0y, b1x, b1y, delta_max, sigma_y_f,
+                     tau_max)
 
 x, L, E, I, A, P, d, rho, phi = sp.symbols("x L E I A P d rho phi", positive=True)
 sigma_y, slr = sp.symbols("sigma_y lambda", positive=True)   # yield strength, slenderness L/r
@@ -89,8 +90,10 @@ def constraint_margins():
       (R_b <= 0) cannot buckle and gets c21 >= 1 (the constraint acts on compression only);
     - eq 25 ``L_c^2 < (3 delta_max E_c I_c / |R_at|)^(2/3)``  <=>  ``|R_at| L_c^3 / (3 E_c I_c) <= delta_max``
       <=>  ``c25 = 1 - (R_at L_c^3 / (3 E_c I_c delta_max))^2 >= 0`` (eq 22's deflection over delta_max).
-    Returns a dict with the three expressions in X, q, F and the parameters, with the configuration
-    of one pose (the moving pivots already moved to that pose).
+    - ``c21_johnson = 1 - R_b / P_J`` with Johnson's load ``P_J`` (:func:`johnson`) for a follower
+      shorter than the slenderness limit (the paper's section 9 suggests it); same compression-only form.
+    Returns a dict with these expressions in X, q, F and the parameters, for the configuration of
+    one pose, and the follower length ``L_f`` of that configuration.
     """
     out = statics.statics_outputs()
     L_c2 = (a1x - a0x)**2 + (a1y - a0y)**2
@@ -99,7 +102,10 @@ def constraint_margins():
     c21 = 1 - out["R_b"] * L_f2 / (sp.pi**2 * E_f * I_f)
     # R_at^2 L_c^6 = T^2 L_c^4 (|R_at| = |T| / L_c): no square root needed
     c25 = 1 - (out["T"]**2 * L_c2**2) / (3 * E_c * I_c * delta_max)**2
-    return {"c18": c18, "c21": c21, "c25": c25}
+    # Johnson's short-column load (section 9 of the paper suggests it), same compression-only form
+    P_J = johnson()["P_cr"].subs({E: E_f, I: I_f, A: A_f, sigma_y: sigma_y_f, L: sp.sqrt(L_f2)})
+    c21_johnson = 1 - out["R_b"] / P_J
+    return {"c18": c18, "c21": c21, "c25": c25, "c21_johnson": c21_johnson, "L_f": sp.sqrt(L_f2)}
 
 
 def frame_element():

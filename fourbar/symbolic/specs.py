@@ -6,8 +6,8 @@ symbol that is not an argument.
 import sympy as sp
 
 from . import elasticity, motion, statics
-from .common import (DENTRIES, X, E_c, E_f, I_c, I_f, a1x, a1y, b1x, b1y, d11, d12, d13, d21, d22,
-                     d23, delta_max, fx, fy, qx, qy, tau_max)
+from .common import (DENTRIES, X, A_f, E_c, E_f, I_c, I_f, a1x, a1y, b1x, b1y, d11, d12, d13, d21, d22,
+                     d23, delta_max, fx, fy, qx, qy, sigma_y_f, tau_max)
 
 CONFIG = X + (qx, qy, fx, fy)
 PARAMS = (tau_max, E_c, I_c, delta_max, E_f, I_f)
@@ -61,6 +61,8 @@ def constraints_module():
     margins = sp.Matrix([c["c18"], c["c21"], c["c25"]]).xreplace(sub)
     jac = margins.jacobian(sp.Matrix(X))
     args = X + DENTRIES + (qx, qy, fx, fy) + PARAMS
+    cj = c["c21_johnson"].xreplace(sub)
+    jargs = X + DENTRIES + (qx, qy, fx, fy, E_f, I_f, A_f, sigma_y_f)
     return {"file": "constraints.py", "source": "fourbar/symbolic/elasticity.py (constraint_margins)",
             "doc": "Margins of constraints 18, 21 and 25 at one pose (moving pivots moved by D), >= 0 feasible.",
             "functions": [
@@ -70,6 +72,12 @@ def constraints_module():
                       "Shape (..., 3)."),
                 sp_fn("constraint_margins_jacobian", args, jac,
                       "Exact Jacobian of (c18, c21, c25) with respect to X; shape (..., 3, 8)."),
+                sp_fn("follower_length", X + DENTRIES, c["L_f"].xreplace(sub),
+                      "Follower length |D b1 - b0| at one pose (decides Euler or Johnson buckling)."),
+                sp_fn("johnson_buckling_margin", jargs, cj,
+                      "1 - R_b / P_J at one pose, P_J Johnson's short-column load; shape (...)."),
+                sp_fn("johnson_buckling_margin_gradient", jargs, sp.Matrix([sp.diff(cj, x) for x in X]),
+                      "Exact gradient of the Johnson buckling margin with respect to X; shape (..., 8)."),
             ]}
 
 
