@@ -11,8 +11,7 @@ and notebook 04/08 show the checks; READING_NOTES.md lists them):
 - ``b1y`` (note 2): the printed ``b1 = (0.6590, 2.8470)`` does not give the printed coupler and
   follower lengths; ``b1y = 2.947`` does. :attr:`PaperExample.mechanism` is as printed,
   :attr:`PaperExample.mechanism_corrected` uses the corrected value.
-- the crank-angle convention (note 4) is a function of the analysis, see
-  :func:`paper_crank_angle`.
+- the crank-angle convention (note 4): :func:`paper_angle_to_ccw` and :func:`ccw_to_paper_angle`.
 """
 from dataclasses import dataclass, field
 
@@ -20,7 +19,8 @@ import numpy as np
 
 from .elastic import LoadCase, RoundRod
 
-__all__ = ["PRINTED", "PaperExample", "paper_example", "TABLE1", "TABLE3", "paper_crank_angle"]
+__all__ = ["PRINTED", "PaperExample", "paper_example", "TABLE1", "TABLE3", "paper_angle_to_ccw",
+           "ccw_to_paper_angle", "B1Y_CORRECTED"]
 
 #: Table 1: prescribed coupler poses, rows p, q, r (x, y), as printed (values look like feet).
 TABLE1 = np.array([
@@ -140,9 +140,16 @@ def paper_example(pose_scale=12.0):
                         pose_scale=float(pose_scale), table3=TABLE3 * pose_scale)
 
 
-def paper_crank_angle(a0, a1):
-    """The crank-angle convention the printed angles follow (READING_NOTES note 4).
+def paper_angle_to_ccw(angle_deg):
+    """The paper's printed crank angle -> the usual counter-clockwise angle of a0->a1 from +x (deg).
 
-    Placeholder for the convention found by the analysis; see :mod:`fourbar.report`.
+    READING_NOTES note 4: the printed angles are ``180 deg - theta`` (the crank angle measured
+    clockwise from the -x axis, as in a mirrored frame); with the consistent a0 of note 3 this
+    reproduces pose 1 to 1e-4 deg (``python -m fourbar reproduce`` shows the check).
     """
-    raise NotImplementedError
+    return np.mod(180.0 - np.asarray(angle_deg, dtype=float), 360.0)
+
+
+def ccw_to_paper_angle(theta_deg):
+    """Inverse of :func:`paper_angle_to_ccw`: a counter-clockwise angle (deg) in the paper's convention."""
+    return np.mod(180.0 - np.asarray(theta_deg, dtype=float), 360.0)

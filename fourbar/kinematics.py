@@ -365,13 +365,17 @@ class FourBar:
         lo, hi = transmission_angle_extremes(*self._link_tuple)
         return float(lo), float(hi)
 
-    def crank_angles(self, displacements, refine=True):
+    def crank_angles(self, displacements, refine=True, branch=None):
         """Crank angles reaching prescribed poses, their branches, branch and order defects.
 
         Parameters
         ----------
         displacements : array_like, (N, 3, 3) or (3, 3)
             ``D_j`` mapping the first pose to pose j (paper, eq 3; rigid or affine).
+        branch : {+1, -1}, optional
+            Fit every pose on this assembly branch (e.g. the mechanism's own, ``self.branch``)
+            instead of the branch each prescribed pose implies; the branch defect is still
+            reported from the prescribed poses.
         refine : bool
             Start from the angle of ``D_j a1`` about ``a0``; if True refine it (shrinking grid
             search within +-45 deg) to the least-squares fit of the coupler points reached to the
@@ -395,10 +399,12 @@ class FourBar:
             raise ValueError("displacements: last row of each D_j must be (0, 0, 1)")
         a1j, b1j = D[:, :2] @ _hom(self._a1), D[:, :2] @ _hom(self._b1)
         theta_pivot = _wrap(np.arctan2(*(a1j - self._a0).T[::-1]))
-        branch = self._branch_of(a1j, b1j)
-        nonzero = branch[branch != 0]
+        found = self._branch_of(a1j, b1j)
+        nonzero = found[found != 0]
         major = (1 if nonzero.sum() >= 0 else -1) if nonzero.size else (self.branch or 1)
-        branch = np.where(branch == 0, major, branch)
+        found = np.where(found == 0, major, found)
+        defect = bool(np.unique(found).size > 1)
+        branch = found if branch is None else np.full(len(D), self._branch_arg(branch))
         ref = self._points if self._points is not None else np.stack([self._a1, self._b1])
         target = np.einsum("nij,kj->nki", D[:, :2], _hom(ref))
 
@@ -415,8 +421,7 @@ class FourBar:
             theta = np.where(np.isfinite(c[rows, best]), grid[rows, best], theta)
         residual = np.sqrt(cost(theta[:, None])[:, 0] / len(ref))
         theta = _wrap(theta)
-        return CrankAngles(theta, theta_pivot, branch, residual,
-                           bool(np.unique(branch).size > 1), self._order_defect(theta))
+        return CrankAngles(theta, theta_pivot, branch, residual, defect, self._order_defect(theta))
 
     def crank_angle_at_pose(self, D, refine=True):
         """Best-fit crank angle (float, [0, 2 pi)) for one displacement matrix ``D`` (3, 3)."""

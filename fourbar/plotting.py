@@ -42,7 +42,8 @@ def plot_poses(points, ax=None, label="prescribed poses", color="0.45", numbers=
     return fig, ax, artists
 
 
-def plot_mechanism(mechanism: FourBar, theta=None, ax=None, points=None, branch=None, title=None, color="C0"):
+def plot_mechanism(mechanism: FourBar, theta=None, ax=None, points=None, branch=None, title=None, color="C0",
+                   legend=True):
     """The four-bar at crank angle ``theta`` (radians; default: its first pose), as in Fig. 6.
 
     ``points``: prescribed poses (N, 3, 2) drawn beneath. The coupler is drawn as the triangle
@@ -74,7 +75,8 @@ def plot_mechanism(mechanism: FourBar, theta=None, ax=None, points=None, branch=
     ax.set_xlabel("x")
     ax.set_ylabel("y")
     ax.set_title(title or f"{fb.grashof_type} four-bar at crank angle {np.degrees(th):.1f} deg")
-    ax.legend(loc="best", fontsize=8)
+    if legend:
+        ax.legend(loc="upper left", fontsize=8)
     return fig, ax, artists
 
 
@@ -116,13 +118,17 @@ def plot_loci(loci, ax=None, points=None, title="pivot loci of the sweep (Fig. 5
     return fig, ax, art
 
 
-def animate_mechanism(mechanism: FourBar, points=None, reached=None, frames=120, interval=40, ax=None):
+def animate_mechanism(mechanism: FourBar, points=None, reached=None, frames=120, interval=40, ax=None,
+                      figsize=(6.0, 4.8), dpi=72):
     """A matplotlib animation of one crank rotation, with the prescribed poses (grey) and the
     poses reached (``reached``, (N, 3, 2), green). Show it in a notebook with
     ``IPython.display.HTML(anim.to_jshtml())``. Angles where the crank cannot assemble (a rocking
     crank) are skipped."""
     from matplotlib.animation import FuncAnimation
-    fig, ax = _axes(ax)
+    created = ax is None
+    fig, ax = _axes(ax, figsize=figsize)
+    if created and dpi:
+        fig.set_dpi(dpi)
     th = np.linspace(0, 2 * np.pi, frames, endpoint=False)
     asm = mechanism.assemble(th, check=False)
     th = th[asm.assembled]
@@ -130,7 +136,7 @@ def animate_mechanism(mechanism: FourBar, points=None, reached=None, frames=120,
         plot_poses(points, ax)
     if reached is not None:
         plot_poses(reached, ax, label="reached poses", color="C2", numbers=False)
-    _, _, art = plot_mechanism(mechanism, th[0], ax=ax, title="one crank rotation")
+    _, _, art = plot_mechanism(mechanism, th[0], ax=ax, title="one crank rotation", legend=False)
     allpts = [mechanism.a0, mechanism.b0, *asm.a1[asm.assembled], *asm.b1[asm.assembled]]
     if asm.points is not None:
         P = np.asarray(asm.points)[asm.assembled].reshape(-1, 2)

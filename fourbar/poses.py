@@ -11,7 +11,7 @@ import numpy as np
 from ._validate import array
 
 __all__ = ["validate_points", "pose_matrices", "displacement_matrices", "rigid_displacements",
-           "rigidity_defect", "points_from_xytheta", "d_entries"]
+           "rigidity_defect", "points_from_xytheta", "d_entries", "moved"]
 
 
 def validate_points(points, name="points", min_poses=1):
@@ -112,3 +112,14 @@ def d_entries(D):
     """The six free entries (d11, d12, d13, d21, d22, d23) of displacement matrices (..., 3, 3)."""
     D = np.asarray(D, dtype=float)
     return (D[..., 0, 0], D[..., 0, 1], D[..., 0, 2], D[..., 1, 0], D[..., 1, 1], D[..., 1, 2])
+
+
+def moved(D, point):
+    """A first-pose point moved into every pose: ``D_j hom(point)``, shape (N, 2).
+
+    For a moving pivot this is the configuration the synthesis constraints see at pose j
+    (``a1_j = D_j a1``, ``b1_j = D_j b1``).
+    """
+    D = array(D, "D", tail=(3, 3))
+    p = array(point, "point", tail=(2,))
+    return np.einsum("...ij,j->...i", D[..., :2, :2], p) + D[..., :2, 2]

@@ -10,33 +10,18 @@ from __future__ import annotations
 import time
 
 import numpy as np
-from scipy.optimize import least_squares
+from scipy.optimize import brentq, least_squares
 
 from . import fea
 from .elastic import cantilever_deflection, euler_critical_load
-from .examples import PRINTED, TABLE1, TABLE3, paper_example
+from .examples import PRINTED, ccw_to_paper_angle, paper_angle_to_ccw, paper_example
 from .kinematics import FourBar
-from .objective import constant_length_residuals, objective
-from .poses import displacement_matrices, rigidity_defect
+from .objective import objective
+from .poses import displacement_matrices, moved, rigidity_defect
 from .statics import static_loads
 
 __all__ = ["reproduce", "render_text", "paper_angle_to_ccw", "ccw_to_paper_angle", "consistent_a0",
-           "analyse_mechanism"]
-
-
-def paper_angle_to_ccw(angle_deg):
-    """The paper's printed crank angle -> the usual counter-clockwise angle of a0->a1 from +x.
-
-    READING_NOTES note 4: the printed angles are ``180 deg - theta`` (the crank angle measured
-    clockwise from the -x axis, i.e. in a mirrored frame); with the consistent a0 of note 3 this
-    reproduces pose 1 exactly.
-    """
-    return np.mod(180.0 - np.asarray(angle_deg, dtype=float), 360.0)
-
-
-def ccw_to_paper_angle(theta_deg):
-    """Inverse of :func:`paper_angle_to_ccw`."""
-    return np.mod(180.0 - np.asarray(theta_deg, dtype=float), 360.0)
+           "analyse_mechanism"]   # the angle conversions live in fourbar.examples
 
 
 def consistent_a0(a1, b0, crank, ground, first_angle_ccw_deg):
@@ -82,19 +67,24 @@ def analyse_mechanism(ex, a0, a1, b0, b1, joint_models=("revolute", "paper")):
     out = {"fourbar": fb, "link_lengths": fb.link_lengths, "grashof_type": fb.grashof_type,
            "transmission_angle_range": fb.transmission_angle_range(),
            "objective_26": float(objective(np.concatenate([a0, a1, b0, b1]), D))}
-    ca = fb.crank_angles(D)
+    ca = fb.crank_angles(D, branch=fb.branch)          # on the mechanism's own branch
     out["crank_angles_ccw_deg"] = np.degrees(ca.theta)
     out["crank_angle_fit_residual"] = ca.residual
     out["defects"] = ca.defects
+    # the crank angles at which the mechanism reaches the printed Table 3 poses best (note 7, 8)
+    D3 = displacement_matrices(np.concatenate([pts[:1], ex.table3]))[1:]
+    c3 = fb.crank_angles(D3, branch=fb.branch)
+    out["table3_angles_ccw_deg"] = np.degrees(c3.theta)
+    out["table3_fit_residual"] = c3.residual
+    asm3 = fb.assemble(c3.theta)
+    out["table3_angle_loads"] = static_loads(a0, asm3.a1, b0, asm3.b1, asm3.points[:, 1], lc.force)
     # configurations at the printed crank angles (converted), on the first pose's branch
     th = np.radians(paper_angle_to_ccw(PRINTED["crank_angles"]))
     asm = fb.assemble(th)
     out["printed_angle_points"] = asm.points
     out["printed_angle_loads"] = static_loads(a0, asm.a1, b0, asm.b1, asm.points[:, 1], lc.force)
     # configurations the synthesis constraints see: a1_j = D_j a1, b1_j = D_j b1, q_j prescribed
-    a1j = (D[:, :2] @ np.append(a1, 1.0))
-    b1j = (D[:, :2] @ np.append(b1, 1.0))
-    out["synthesis_loads"] = static_loads(a0, a1j, b0, b1j, pts[:, 1], lc.force)
+    out["synthesis_loads"] = static_loads(a0, moved(D, a1), b0, moved(D, b1), pts[:, 1], lc.force)
     out["deflections"] = {}
     for jm in joint_models:
         out["deflections"][jm] = fea.deflect(a0, asm.a1, b0, asm.b1, asm.points[:, 1], lc.force, lc.crank,
@@ -108,7 +98,9 @@ def _table2(ex, m):
     EI = lc.crank.E * lc.crank.second_moment
     rows = []
     t2 = PRINTED["table2"]
+    fits = {"torque": {}, "deflection": {}, "follower_load": {}}
     for label, loads in (("at the printed crank angles", m["printed_angle_loads"]),
+                         ("at the crank angles that reach Table 3 best", m["table3_angle_loads"]),
                          ("at the synthesis configurations D_j a1, D_j b1", m["synthesis_loads"])):
         T = np.abs(loads.torque)
         delta = cantilever_deflection(np.abs(loads.crank_transverse_load), L_c, lc.crank.E, lc.crank.second_moment)
@@ -118,6 +110,15 @@ def _table2(ex, m):
                          "eq 22 with |R_at| = |T|/L (eq 24)", 4))
         rows.append(_row(f"follower load R_b (lbf, + compression), {label}", t2["follower_load"],
                          loads.follower_force, "eq 20 signed; the paper prints |R_b|", 0))
+        for col, val in (("torque", T), ("deflection", delta), ("follower_load", loads.follower_force)):
+            fits[col][label] = np.abs(np.asarray(val) - np.asarray(t2[col]))
+    unit = {"torque": 1.0, "deflection": 1e-4, "follower_load": 1.0}     # last printed digit
+    for col, by_label in fits.items():
+        best = min(by_label, key=lambda k: np.median(by_label[k] / np.abs(np.asarray(t2[col]))))
+        off = [int(i) + 1 for i in np.flatnonzero(by_label[best] > 2 * unit[col])]
+        rows.append(_row(f"printed {col} column follows the configurations", None, best,
+                         f"note 8: smallest median relative difference; rows off by more than two units of "
+                         f"the last printed digit there: {off or 'none'}"))
     # internal consistency of the printed rows: delta = |T| L^2 / (3 E I)
     implied = np.asarray(t2["torque"]) * L_c**2 / (3 * EI)
     rows.append(_row("printed deflection vs |T| L^2/(3EI) from the printed torque (in)", t2["deflection"],
@@ -214,7 +215,8 @@ def reproduce(pose_scale=12.0, include_synthesis=True, integrated_starts=None):
     pcr = euler_critical_load(ex.load_case.follower.E, ex.load_case.follower.second_moment, L["follower"])
     mrows.append(_row("follower critical load P_cr (lbf)", P["P_cr"], pcr,
                       "note 9: eq 19 with d = 3/16 in, L = 3.8685 in, E = 29e6 psi", 1))
-    L_for = np.sqrt(np.pi**2 * ex.load_case.follower.E * ex.load_case.follower.second_moment / P["P_cr"])
+    fo = ex.load_case.follower
+    L_for = brentq(lambda Lf: euler_critical_load(fo.E, fo.second_moment, Lf) - P["P_cr"], 1e-3, 1e3, xtol=1e-12)
     mrows.append(_row("follower length that would give the printed P_cr (in)", L["follower"], L_for,
                       "note 9: the printed value matches no stated length", 4))
     mrows.append(_row("branch / order defects at the prescribed poses", None, ", ".join(m["defects"]) or "none",
@@ -230,7 +232,12 @@ def reproduce(pose_scale=12.0, include_synthesis=True, integrated_starts=None):
         _row("crank angle reaching each prescribed pose best (paper convention, deg)", P["crank_angles"],
              ccw_to_paper_angle(m["crank_angles_ccw_deg"]), "least-squares fit of p, q, r over the crank angle", 4),
         _row("RMS distance of the reached p, q, r from the prescribed ones (in)", None, m["crank_angle_fit_residual"],
-             "how well the paper's mechanism reaches Table 1 (x12)", 4)]
+             "how well the paper's mechanism reaches Table 1 (x12), on its own assembly branch", 4),
+        _row("crank angle reaching each Table 3 pose best (paper convention, deg)", P["crank_angles"],
+             ccw_to_paper_angle(m["table3_angles_ccw_deg"]),
+             "notes 7, 8: Table 3 is this mechanism, at angles up to ~10 deg from the printed ones", 4),
+        _row("RMS distance of the reached p, q, r from Table 3 (in)", None, m["table3_fit_residual"],
+             "Table 3 is reached to its rounding: it is the (nearly rigid) mechanism itself", 4)]
     report["timings"] = {"analysis_s": time.perf_counter() - t0}
     if include_synthesis:
         from . import report_synthesis

@@ -142,10 +142,16 @@ def sections(ex, m, integrated_starts=None):
             _row("pose error per pose, rigid (in)", pe_paper.max_distance, pe.max_distance,
                  "distance of prescribed p, q, r from the closest pose reached", 4),
         ]
-        out["integrated_check"] = {"all_conditions_met": bool(chk["ok"] and res.grashof_type == P["grashof_type"]
-                                                               and lo >= ex.selection["mu_min"] - 1e-9
-                                                               and hi <= ex.selection["mu_max"] + 1e-9
-                                                               and not res.branch_defect)}
+        out["integrated_mechanism"] = _mech_dict(
+            im["a0"], im["a1"], im["b0"], im["b1"], objective_26=float(res.objective),
+            all_conditions_met=bool(chk["ok"] and res.grashof_type == P["grashof_type"]
+                                    and lo >= ex.selection["mu_min"] - 1e-9 and hi <= ex.selection["mu_max"] + 1e-9
+                                    and not res.branch_defect),
+            pose_error_rigid=pe.max_distance.tolist(), pose_error_elastic=(None if pe.elastic_max_distance is None
+                                                                         else pe.elastic_max_distance.tolist()),
+            max_torque=float(chk["torque"].max()), max_deflection=float(chk["deflection"].max()),
+            max_follower_compression=float(chk["follower_force"].max()), P_cr=float(chk["P_cr"]),
+            transmission_angle_range=[lo, hi], grashof_type=res.grashof_type)
     else:
         brows.append(_row("integrated result", None, "none feasible", res.message))
     brows.append(_row("paper's mechanism: worst pose error, rigid / elastic (in)", None,

@@ -353,3 +353,22 @@ def test_immutable():
     with pytest.raises(ValueError):
         m.coupler_points["q"][0] = 1.0
     assert "FourBar(" in repr(m)
+
+
+def test_crank_angles_on_a_chosen_branch():
+    """Fitting on the mechanism's own branch: the poses of the other branch get their best fit on
+    this one, the defect is still reported from the prescribed poses."""
+    from fourbar.examples import paper_example
+    from fourbar.poses import displacement_matrices
+    ex = paper_example()
+    m = FourBar((5.822, 3.571), (7.224, 5.047), (1.5, -0.829), (0.659, 2.947), coupler_points=ex.points[0])
+    D = displacement_matrices(ex.points)
+    free = m.crank_angles(D)
+    own = m.crank_angles(D, branch=m.branch)
+    assert free.branch_defect and own.branch_defect
+    assert np.all(own.branch == m.branch)
+    assert np.all(np.isfinite(own.residual))
+    same = free.branch == m.branch
+    np.testing.assert_allclose(own.theta[same], free.theta[same], atol=1e-9)
+    with pytest.raises(ValueError, match="branch"):
+        m.crank_angles(D, branch=2)
