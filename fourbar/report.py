@@ -34,7 +34,7 @@ def consistent_a0(a1, b0, crank, ground, first_angle_ccw_deg):
 
     def res(a0):
         return [np.linalg.norm(a1 - a0) - crank, np.linalg.norm(b0 - a0) - ground,
-                np.cross(u, a1 - a0) / crank]
+                (u[0] * (a1 - a0)[1] - u[1] * (a1 - a0)[0]) / crank]     # sin of the angle off u
     sol = least_squares(res, a1 - crank * u, xtol=1e-15, ftol=1e-15, gtol=1e-15)
     return sol.x, np.asarray(res(sol.x))
 

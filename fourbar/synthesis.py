@@ -75,6 +75,7 @@ class SynthesisResult:
     njev: int
     multipliers: np.ndarray = None
     status: int = 0
+    objective_scale: float = 1.0
 
     a0 = property(lambda self: self.x[0:2], doc="Crank fixed pivot a0.")
     a1 = property(lambda self: self.x[2:4], doc="Crank moving pivot a1 (first pose).")
@@ -286,7 +287,8 @@ class _Problem:
         count = lambda key: int(getattr(res, key, -1)) if res is not None else 0  # noqa: E731
         return SynthesisResult(x=x, fun=fun, success=ok, message="; ".join(msg), margins=m, nit=count("nit"),
                                nfev=count("nfev"), njev=count("njev"), multipliers=mult,
-                               status=int(getattr(res, "status", 0) or 0) if res is not None else -1)
+                               status=int(getattr(res, "status", 0) or 0) if res is not None else -1,
+                               objective_scale=self.length ** 4)
 
 
 def _prepare(points, load_case=None, x0=None, bounds=None, fixed=None, method="SLSQP", jac="exact",

@@ -123,3 +123,11 @@ def test_element_matrices_are_symmetric_and_rotation_orthogonal():
     assert np.allclose(k, k.T)
     M = _generated.elements.element_rotation(np.linspace(-3, 3, 11))
     assert np.allclose(M @ np.swapaxes(M, -1, -2), np.eye(6))
+
+
+def test_objective_gradient_chain_rule_equals_direct_derivative():
+    """The generated gradient is written as 2 J^T g; it must equal differentiating eq 26's term."""
+    from fourbar.symbolic import motion
+    from fourbar.symbolic.common import X
+    f, g = motion.objective_term(), motion.objective_term_gradient()
+    assert all(sp.expand(sp.diff(f, x) - g[i]) == 0 for i, x in enumerate(X))

@@ -45,7 +45,7 @@ def constant_length_residuals():
     a1j, b1j = moved(D, a1), moved(D, b1)
     g_a = (a1j - a0).dot(a1j - a0) - (a1 - a0).dot(a1 - a0)
     g_b = (b1j - b0).dot(b1j - b0) - (b1 - b0).dot(b1 - b0)
-    return sp.expand(g_a), sp.expand(g_b)
+    return g_a, g_b          # kept in this compact form: the generated code evaluates it as written
 
 
 def objective_term():
@@ -55,9 +55,11 @@ def objective_term():
 
 
 def objective_term_gradient():
-    """The exact gradient of one objective term with respect to X (an 8-vector)."""
-    f = objective_term()
-    return sp.Matrix([sp.diff(f, x) for x in X])
+    """The exact gradient of one objective term with respect to X (an 8-vector), written by the
+    chain rule as ``2 J^T g`` (J: :func:`residual_jacobian`, g = (g_a, g_b)); equal to
+    differentiating :func:`objective_term` directly (checked in the tests), but cheaper to evaluate."""
+    g = sp.Matrix(constant_length_residuals())
+    return 2 * residual_jacobian().T * g
 
 
 def residual_jacobian():

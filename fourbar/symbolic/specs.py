@@ -62,6 +62,7 @@ def constraints_module():
     jac = margins.jacobian(sp.Matrix(X))
     args = X + DENTRIES + (qx, qy, fx, fy) + PARAMS
     cj = c["c21_johnson"].xreplace(sub)
+    cj_grad = sp.Matrix([sp.diff(cj, x) for x in X])
     jargs = X + DENTRIES + (qx, qy, fx, fy, E_f, I_f, A_f, sigma_y_f)
     return {"file": "constraints.py", "source": "fourbar/symbolic/elasticity.py (constraint_margins)",
             "doc": "Margins of constraints 18, 21 and 25 at one pose (moving pivots moved by D), >= 0 feasible.",
@@ -76,7 +77,7 @@ def constraints_module():
                       "Follower length |D b1 - b0| at one pose (decides Euler or Johnson buckling)."),
                 sp_fn("johnson_buckling_margin", jargs, cj,
                       "1 - R_b / P_J at one pose, P_J Johnson's short-column load; shape (...)."),
-                sp_fn("johnson_buckling_margin_gradient", jargs, sp.Matrix([sp.diff(cj, x) for x in X]),
+                sp_fn("johnson_buckling_margin_gradient", jargs, cj_grad,
                       "Exact gradient of the Johnson buckling margin with respect to X; shape (..., 8)."),
             ]}
 
