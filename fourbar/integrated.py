@@ -14,7 +14,8 @@ same program, so that one multi-start SLSQP returns a mechanism that meets all o
   ``a1_j = D_j a1``, ``b1_j = D_j b1`` and s the branch of the start (the sign
   :meth:`fourbar.kinematics.FourBar.crank_angles` uses);
 - order (optional): from each pose to the next the crank angle of ``D_j a1`` about ``a0`` turns
-  the same way by less than half a turn, and by less than a full turn in all.
+  the same way (either way: a crank may be driven in both directions) by less than half a turn,
+  and by less than a full turn in all.
 
 The extra constraints have no generated derivatives yet; their Jacobian is a batched central
 difference (one vectorized evaluation of all 17 points). Every result is re-checked
@@ -24,12 +25,12 @@ elastic links. Units: any consistent set.
 """
 import warnings
 from dataclasses import dataclass
-from types import SimpleNamespace
 
 import numpy as np
 from scipy.optimize import minimize
 from scipy.stats import qmc
 
+from .elastic import LoadCase
 from .kinematics import FourBar, transmission_angle_from_diagonal
 from .objective import CONSTRAINT_NAMES, constraint_jacobian, constraint_margins, objective, objective_gradient
 from .poses import displacement_matrices, rigid_displacements, validate_points
@@ -49,16 +50,9 @@ _GRASHOF_NAMES = ("grashof: crank < coupler", "grashof: crank < follower", "gras
 _LOCKED = -1e6
 
 
-def _hom(p):
-    return np.concatenate([p, np.ones(p.shape[:-1] + (1,))], -1)
-
-
-def _cross(u, v):
-    return u[..., 0] * v[..., 1] - u[..., 1] * v[..., 0]
-
-
-def _norm(u):
-    return np.hypot(u[..., 0], u[..., 1])
+_hom = lambda p: np.concatenate([p, np.ones(p.shape[:-1] + (1,))], -1)  # noqa: E731
+_cross = lambda u, v: u[..., 0] * v[..., 1] - u[..., 1] * v[..., 0]  # noqa: E731
+_norm = lambda u: np.hypot(u[..., 0], u[..., 1])  # noqa: E731
 
 
 @dataclass(frozen=True, eq=False)
@@ -184,8 +178,7 @@ def pose_error(fourbar_or_pivots, points, load_case=None, branch=None, grid=720)
         width /= 10.0
     theta = np.mod(best, 2 * np.pi)
     asm = fb.assemble(theta, branch=br, check=False)
-    reached = asm.points
-    dist = _norm(reached - pts)
+    reached, dist = asm.points, _norm(asm.points - pts)
     out = dict(theta=theta, branch=br, points=reached, distance=dist, max_distance=dist.max(-1),
                rotation_error=_fit_rotation(pts, reached))
     if load_case is not None:
@@ -198,8 +191,7 @@ def pose_error(fourbar_or_pivots, points, load_case=None, branch=None, grid=720)
                 with np.errstate(all="ignore"):
                     d = _deflect(fb.a0, asm.a1, fb.b0, asm.b1, reached[:, 1], load_case.force,
                                  load_case.crank, load_case.follower, coupler_points=reached)
-                moved = d.coupler_points
-                edist = _norm(moved - pts)
+                moved, edist = d.coupler_points, _norm(d.coupler_points - pts)
                 out.update(elastic_points=moved, elastic_distance=edist, elastic_max_distance=edist.max(-1),
                            elastic_rotation_error=_fit_rotation(pts, moved))
             except ValueError as exc:
@@ -207,8 +199,9 @@ def pose_error(fourbar_or_pivots, points, load_case=None, branch=None, grid=720)
     return PoseError(**out)
 
 
-def _extra(X, D, s_branch, s_order, mu_min, mu_max, margin, length, order):
-    """Grashof, transmission, branch and order margins at designs X (..., 8): (..., m)."""
+def _extra(X, D, s_branch, s_order, mu_min, mu_max, margin, length):
+    """Grashof (6), transmission (2), branch (N) and, unless ``s_order`` is None, order (N) margins
+    at designs X (..., 8): shape (..., m)."""
     a0, a1, b0, b1 = X[..., 0:2], X[..., 2:4], X[..., 4:6], X[..., 6:8]
     r, c, f, g = _norm(a1 - a0), _norm(b1 - a1), _norm(b1 - b0), _norm(b0 - a0)
     gr = np.stack([c - r, f - r, g - r, f + g - r - c, c + g - r - f, c + f - r - g], -1) / length - margin
@@ -220,43 +213,36 @@ def _extra(X, D, s_branch, s_order, mu_min, mu_max, margin, length, order):
     a1j = np.einsum("nij,...j->...ni", B, a1) + t           # (..., N, 2)
     b1j = np.einsum("nij,...j->...ni", B, b1) + t
     u, v = b0[..., None, :] - a1j, b1j - a1j
-    brn = s_branch * _cross(u, v) / (_norm(u) * _norm(v)) - margin
-    parts = [gr, tr, brn]
-    if order:
+    parts = [gr, tr, s_branch * _cross(u, v) / (_norm(u) * _norm(v)) - margin]
+    if s_order is not None:
         w = a1j - a0[..., None, :]
         y, x = s_order * _cross(w[..., :-1, :], w[..., 1:, :]), (w[..., :-1, :] * w[..., 1:, :]).sum(-1)
-        step = np.arctan2(y, x)
-        parts += [y / (_norm(w[..., :-1, :]) * _norm(w[..., 1:, :])), (2 * np.pi - step.sum(-1))[..., None]]
+        parts += [y / (_norm(w[..., :-1, :]) * _norm(w[..., 1:, :])),
+                  (2 * np.pi - np.arctan2(y, x).sum(-1))[..., None]]
     return np.concatenate(parts, -1)
 
 
-def _snapshot(lc):
-    """The load case's fields with section properties computed once (LoadCase recomputes them on
-    every access, which would dominate the solver's callbacks)."""
-    rod = lambda r: SimpleNamespace(E=r.E, second_moment=r.second_moment)  # noqa: E731
-    return SimpleNamespace(force=lc.force, tau_max=lc.tau_max, delta_max=lc.delta_max,
-                           crank=rod(lc.crank), follower=rod(lc.follower))
-
-
 class _Start:
-    """One SLSQP solve of the integrated program, scaled like :func:`fourbar.synthesis.synthesize`."""
+    """One start: SLSQP on the integrated program, scaled like :func:`fourbar.synthesis.synthesize`.
+
+    The branch sign is that of the start's first pose. With ``order``, the first solve leaves the
+    order out; if its answer meets the order margins in neither turning direction, a second
+    solve from it adds them in the direction closer to feasible (a crank may turn either way).
+    """
 
     def __init__(self, task):
         (self.pts, self.D, self.lc, x0, self.bounds, self.mu, self.margin, self.length,
-         self.order, self.options) = task
-        self.fast_lc = None if self.lc is None else _snapshot(self.lc)
-        self.q = self.pts[:, 1]
-        self.x0 = np.asarray(x0, float)
+         self.order, self.options, signs) = task
+        self.q, self.x0 = self.pts[:, 1], np.asarray(x0, float)
         a1j = self.D[0, :2] @ _hom(self.x0[2:4])
         cr = _cross(self.x0[4:6] - a1j, self.D[0, :2] @ _hom(self.x0[6:8]) - a1j)
-        self.s_branch = 1.0 if cr >= 0 else -1.0
-        w = np.einsum("nij,j->ni", self.D[:, :2], _hom(self.x0[2:4])) - self.x0[0:2]
-        self.s_order = 1.0 if _cross(w[:-1], w[1:]).sum() >= 0 else -1.0
+        self.s_branch, self.s_order = signs if signs is not None else (1.0 if cr >= 0 else -1.0, None)
         self.h = 1e-6 * self.length
         self._key = None
 
-    def extra(self, X):
-        return _extra(X, self.D, self.s_branch, self.s_order, *self.mu, self.margin, self.length, self.order)
+    def extra(self, X, s_order=False):
+        s_order = self.s_order if s_order is False else s_order
+        return _extra(X, self.D, self.s_branch, s_order, *self.mu, self.margin, self.length)
 
     def _eval(self, x):
         if self._key is not None and np.array_equal(x, self._key):
@@ -268,26 +254,35 @@ class _Start:
             e = self.extra(x + steps)
             c, J = [e[0]], [(e[1:9] - e[9:]).T / (2 * self.h)]
             if self.lc is not None:
-                m = constraint_margins(x, self.D, self.q, self.fast_lc).reshape(-1)
+                m = constraint_margins(x, self.D, self.q, self.lc).reshape(-1)
                 c.insert(0, np.where(np.isfinite(m), m, _LOCKED))
-                J.insert(0, np.nan_to_num(constraint_jacobian(x, self.D, self.q, self.fast_lc).reshape(-1, 8)))
+                J.insert(0, np.nan_to_num(constraint_jacobian(x, self.D, self.q, self.lc).reshape(-1, 8)))
             c, J = np.concatenate(c), np.concatenate(J)
         self._key = np.array(x)
         self._val = (float(f) if np.isfinite(f) else 1e30, gf, np.where(np.isfinite(c), c, _LOCKED), np.nan_to_num(J))
         return self._val
 
-    def solve(self):
+    def _slsqp(self, x0):
+        self._key = None                               # the constraint set may have changed
         con = {"type": "ineq", "fun": lambda x: self._eval(x)[2], "jac": lambda x: self._eval(x)[3]}
         try:
             with warnings.catch_warnings(), np.errstate(all="ignore"):
                 warnings.simplefilter("ignore", RuntimeWarning)
-                res = minimize(lambda x: self._eval(x)[0], self.x0, jac=lambda x: self._eval(x)[1],
-                               method="SLSQP", bounds=self.bounds, constraints=[con], options=self.options)
-            x = res.x
-        except Exception:                              # a failed start is just not feasible
-            return self.x0, np.inf, False, self.s_branch, self.s_order
-        c = self._eval(x)[2]
-        ok = bool(np.all(np.isfinite(x)) and np.all(c >= -FEASIBILITY_TOL))
+                x = minimize(lambda x: self._eval(x)[0], x0, jac=lambda x: self._eval(x)[1], method="SLSQP",
+                             bounds=self.bounds, constraints=[con], options=self.options).x
+        except (ValueError, ArithmeticError, np.linalg.LinAlgError):  # a failed start is not feasible
+            return x0, False
+        return x, bool(np.all(np.isfinite(x)) and np.all(self._eval(x)[2] >= -FEASIBILITY_TOL))
+
+    def solve(self):
+        """(x, objective 26, feasible, branch sign, order sign or None)."""
+        x, ok = self._slsqp(self.x0)
+        if ok and self.order and self.s_order is None:
+            n = 8 + len(self.pts)
+            worst = {s: self.extra(x, s)[n:].min() for s in (1.0, -1.0)}
+            self.s_order = max(worst, key=worst.get)
+            if worst[self.s_order] < -FEASIBILITY_TOL:
+                x, ok = self._slsqp(x)
         return x, float(objective(x, self.D)), ok, self.s_branch, self.s_order
 
 
@@ -297,20 +292,19 @@ def _run_start(task):
 
 
 def _box(pts, bounds):
-    """Sampling box and SLSQP bounds (8, 2): given, or the poses' bounding box centre +- 2.5 times
-    its largest half-width, for every pivot coordinate."""
+    """(Sampling box, SLSQP bounds), each (8, 2): ``bounds`` for both, or by default the poses'
+    bounding-box centre +- 2.5 (starts) and +- 5 (bounds) times its largest half-width."""
     if bounds is not None:
         b = np.asarray(bounds, float)
         if b.shape != (8, 2) or not np.all(np.isfinite(b)) or np.any(b[:, 0] >= b[:, 1]):
             raise ValueError(f"bounds must be 8 finite (low, high) pairs with low < high, got {bounds!r}")
-        return b
-    flat = pts.reshape(-1, 2)
-    lo, hi = flat.min(0), flat.max(0)
-    centre, half = (lo + hi) / 2, 2.5 * (hi - lo).max() / 2
-    return np.tile(np.stack([centre - half, centre + half], -1), (4, 1))
+        return b, b
+    lo, hi = pts.reshape(-1, 2).min(0), pts.reshape(-1, 2).max(0)
+    centre, half = (lo + hi) / 2, (hi - lo).max() / 2
+    return tuple(np.tile(np.stack([centre - k * half, centre + k * half], -1), (4, 1)) for k in (2.5, 5.0))
 
 
-def integrated_synthesis(points, load_case, grashof="crank-rocker", mu_min=40.0, mu_max=140.0, n_starts=256,
+def integrated_synthesis(points, load_case, grashof="crank-rocker", mu_min=40.0, mu_max=140.0, n_starts=64,
                          seed=0, bounds=None, executor=None, order=True, margin=1e-3, displacements="affine",
                          options=None):
     """Multi-start synthesis with the selection conditions as constraints (module notes).
@@ -330,12 +324,13 @@ def integrated_synthesis(points, load_case, grashof="crank-rocker", mu_min=40.0,
     seed : int
         Seed of the Latin hypercube.
     bounds : array_like (8, 2), optional
-        Box for the starts and bounds of SLSQP; default: centre of the poses' bounding box +- 2.5
-        times its largest half-width, for every coordinate.
+        Box of the starts and bounds of SLSQP. Default: starts in the centre of the poses'
+        bounding box +- 2.5 times its largest half-width (every coordinate), bounds +- 5 times.
     executor : concurrent.futures.Executor-like, optional
         Its ``.map`` runs the starts (e.g. a ProcessPoolExecutor); default sequential.
     order : bool
-        Also constrain the order of the poses along the crank's turn.
+        Also constrain the order of the poses along the crank's turn (module notes) and require
+        no order defect.
     margin : float
         Margin of the Grashof (relative to the poses' size) and branch (sine) inequalities.
     displacements : {"affine", "rigid"}
@@ -346,9 +341,12 @@ def integrated_synthesis(points, load_case, grashof="crank-rocker", mu_min=40.0,
     Returns
     -------
     IntegratedResult
-        The feasible start with the smallest eq 26, verified with FourBar and its pose error.
+        The feasible start with the smallest eq 26 (polished by a last SLSQP run with ``ftol=0``),
+        checked with FourBar, with its pose error. ``success`` False if no start was feasible.
     """
     pts = validate_points(points, "points", min_poses=3)
+    if load_case is not None and not isinstance(load_case, LoadCase):
+        raise ValueError(f"load_case must be a fourbar.LoadCase or None, got {type(load_case).__name__}")
     if grashof != "crank-rocker":
         raise ValueError(f"grashof: only 'crank-rocker' is formulated, got {grashof!r}")
     if not 0.0 <= mu_min < mu_max <= 180.0:
@@ -358,29 +356,57 @@ def integrated_synthesis(points, load_case, grashof="crank-rocker", mu_min=40.0,
     if displacements not in ("affine", "rigid"):
         raise ValueError(f"displacements must be 'affine' or 'rigid', got {displacements!r}")
     D = displacement_matrices(pts) if displacements == "affine" else rigid_displacements(pts)
-    box = _box(pts, bounds)
+    box, limits = _box(pts, bounds)
     length = float(np.ptp(pts.reshape(-1, 2), axis=0).max())
     starts = qmc.scale(qmc.LatinHypercube(d=8, rng=np.random.default_rng(seed)).random(int(n_starts)),
                        box[:, 0], box[:, 1])
     opts = {"maxiter": 300, "ftol": 1e-12, **(options or {})}
-    tasks = [(pts, D, load_case, x0, [tuple(b) for b in box], (float(mu_min), float(mu_max)), float(margin),
-              length, bool(order), opts) for x0 in starts]
+    tasks = [(pts, D, load_case, x0, [tuple(b) for b in limits], (float(mu_min), float(mu_max)), float(margin),
+              length, bool(order), opts, None) for x0 in starts]
     runs = list(executor.map(_run_start, tasks)) if executor is not None else [_run_start(t) for t in tasks]
-    feasible = [k for k, r in enumerate(runs) if r[2]]
-    objs = np.sort([runs[k][1] for k in feasible])
-    if not feasible:
-        k = int(np.argmin([r[1] if np.isfinite(r[1]) else np.inf for r in runs]))
-        msg = f"no feasible start among {len(runs)}; reporting the start with the smallest objective"
-    else:
-        k = min(feasible, key=lambda i: runs[i][1])
-        msg = f"{len(feasible)} of {len(runs)} starts feasible"
-    x, _, ok, s_b, s_o = runs[k]
-    return _finish(_Start(tasks[k]), x, s_b, s_o, ok, len(runs), len(feasible), objs, msg, mu_min, mu_max)
+    feasible = sorted((k for k, r in enumerate(runs) if r[2]), key=lambda k: runs[k][1])
+    objs = np.array([runs[k][1] for k in feasible])
+    fallback = [int(np.argmin([r[1] if np.isfinite(r[1]) else np.inf for r in runs]))]
+    msg = f"{len(feasible)} of {len(runs)} starts feasible" if feasible else \
+        f"no feasible start among {len(runs)}; reporting the start with the smallest objective"
+    rejected, check = 0, None
+    for k in feasible or fallback:       # the best feasible start that also passes the FourBar check
+        prob, x = _Start(tasks[k][:10] + (runs[k][3:],)), runs[k][0]
+        check = _verify(prob, x, mu_min, mu_max)
+        if not check[-1]:
+            break
+        rejected += 1
+    if feasible and rejected == len(feasible):      # none passed: report the best feasible one
+        k = feasible[0]
+        prob, x = _Start(tasks[k][:10] + (runs[k][3:],)), runs[k][0]
+        check = _verify(prob, x, mu_min, mu_max)
+        msg += f"; all failed the FourBar check, the best with: {', '.join(check[-1])}"
+    elif feasible and rejected:
+        msg += f"; the {rejected} best failed the FourBar check (e.g. an order defect of the best-fit crank angles)"
+    ok = bool(runs[k][2])
+    if ok and not check[-1]:             # polish: SLSQP's ftol is absolute
+        polish = tasks[k][:3] + (x,) + tasks[k][4:9] + ({**opts, "ftol": 0.0, "maxiter": 100}, runs[k][3:])
+        xp, fp, okp = _run_start(polish)[:3]
+        check_p = _verify(prob, xp, mu_min, mu_max) if okp and fp <= runs[k][1] else None
+        if check_p is not None and not check_p[-1]:
+            x, check = xp, check_p
+    return _finish(prob, x, ok, len(runs), len(feasible), objs, msg, check)
 
 
-def _finish(prob, x, s_b, s_o, ok, n, n_feas, objs, msg, mu_min, mu_max):
-    """Named margins, the independent FourBar check and the pose error of the chosen design."""
-    prob.s_branch, prob.s_order = s_b, s_o
+def _verify(prob, x, mu_min, mu_max, tol=1e-6):
+    """Independent check with FourBar: (FourBar or None, type, range, branch defect, order defect, failed)."""
+    try:
+        fb = FourBar(x[0:2], x[2:4], x[4:6], x[6:8], coupler_points=prob.pts[0])
+    except ValueError as exc:
+        return None, "invalid", (np.nan, np.nan), True, True, [f"invalid mechanism: {exc}"]
+    gtype, (lo, hi), ca = fb.grashof_type, fb.transmission_angle_range(), fb.crank_angles(prob.D)
+    checks = {"grashof type": gtype == "crank-rocker", "transmission range": lo >= mu_min - tol and hi <= mu_max + tol,
+              "branch defect": not ca.branch_defect, "order defect": not (prob.order and ca.order_defect)}
+    return fb, gtype, (lo, hi), ca.branch_defect, ca.order_defect, [k for k, v in checks.items() if not v]
+
+
+def _finish(prob, x, ok, n, n_feas, objs, msg, check):
+    """Named margins and the pose error of the chosen design, with its FourBar check."""
     N = len(prob.pts)
     margins = {}
     if prob.lc is not None:
@@ -390,24 +416,10 @@ def _finish(prob, x, s_b, s_o, ok, n, n_feas, objs, msg, mu_min, mu_max):
     margins.update(dict(zip(_GRASHOF_NAMES, e[:6])))
     margins["transmission: mu >= mu_min"], margins["transmission: mu <= mu_max"] = e[6], e[7]
     margins["branch"] = e[8:8 + N]
-    if prob.order:
+    if prob.s_order is not None:
         margins["order: step"], margins["order: total < one turn"] = e[8 + N:7 + 2 * N], e[7 + 2 * N]
     mech = {k: x[2 * i:2 * i + 2].copy() for i, k in enumerate(("a0", "a1", "b0", "b1"))}
-    try:
-        fb = FourBar(**mech, coupler_points=prob.pts[0])
-        gtype, trange = fb.grashof_type, fb.transmission_angle_range()
-        ca = fb.crank_angles(prob.D)
-        bdef, odef = ca.branch_defect, ca.order_defect
-        perr = pose_error(fb, prob.pts, prob.lc)
-    except ValueError as exc:
-        return IntegratedResult(mech, x, float(objective(x, prob.D)), margins, False, n, n_feas, "invalid",
-                                (np.nan, np.nan), True, True, None, f"{msg}; invalid mechanism: {exc}", objs)
-    tol = 1e-6
-    checks = {"grashof type": gtype == "crank-rocker",
-              "transmission range": trange[0] >= mu_min - tol and trange[1] <= mu_max + tol,
-              "branch defect": not bdef, "order defect": not (prob.order and odef)}
-    failed = [k for k, v in checks.items() if not v]
-    if ok and failed:
-        msg += "; the FourBar check failed: " + ", ".join(failed)
+    fb, gtype, trange, bdef, odef, failed = check
+    perr = None if fb is None else pose_error(fb, prob.pts, prob.lc)
     return IntegratedResult(mech, x, float(objective(x, prob.D)), margins, bool(ok and not failed), n, n_feas,
                             gtype, trange, bdef, odef, perr, msg, objs)

@@ -1,0 +1,194 @@
+"""Tests of fourbar.integrated: integrated multi-start synthesis with the selection conditions
+as constraints, and the pose error of a mechanism (rigid and elastic links)."""
+from concurrent.futures import ProcessPoolExecutor, ThreadPoolExecutor
+
+import numpy as np
+import pytest
+
+from fourbar.elastic import cantilever_deflection, euler_critical_load
+from fourbar.examples import paper_example
+from fourbar.integrated import FEASIBILITY_TOL, IntegratedResult, integrated_synthesis, pose_error
+from fourbar.kinematics import FourBar
+from fourbar.objective import constraint_margins, objective
+from fourbar.poses import displacement_matrices
+from fourbar.statics import static_loads
+
+# A known crank-rocker: crank 1, coupler 3.5, follower 3, ground 4 (s + l = 5 < 6.5, crank
+# shortest); transmission angle 54.3-100.3 deg over the full turn.
+A0, B0 = np.array([0.0, 0.0]), np.array([4.0, 0.0])
+R, C, F = 1.0, 3.5, 3.0
+LOCAL = np.array([[1.0, 1.2], [1.6, 1.5], [2.2, 1.1]])     # p, q, r in the coupler frame (origin a1, x to b1)
+
+
+def position(theta, branch=1):
+    """Own position analysis by circle intersection: a1, b1 and the coupler points p, q, r."""
+    a1 = A0 + R * np.array([np.cos(theta), np.sin(theta)])
+    d = B0 - a1
+    dist = np.linalg.norm(d)
+    x = (C * C - F * F + dist * dist) / (2 * dist)
+    h = np.sqrt(C * C - x * x)
+    u = d / dist
+    b1 = a1 + x * u + branch * h * np.array([-u[1], u[0]])
+    e = (b1 - a1) / C
+    rot = np.array([[e[0], -e[1]], [e[1], e[0]]])
+    return a1, b1, a1 + LOCAL @ rot.T
+
+
+def sampled(thetas, branch=1):
+    out = [position(t, branch) for t in thetas]
+    a1, b1 = out[0][0], out[0][1]
+    return {"a0": A0, "a1": a1, "b0": B0, "b1": b1}, np.array([o[2] for o in out])
+
+
+THETAS = np.radians([20.0, 60.0, 100.0, 150.0, 210.0, 280.0])
+
+
+def assert_feasible(res, points, load_case, mu=(40.0, 140.0)):
+    """Every margin >= -1e-8, and the FourBar check of type, transmission range and branch."""
+    assert isinstance(res, IntegratedResult)
+    assert res.success, res.message
+    for name, m in res.margins.items():
+        assert np.all(np.asarray(m) >= -FEASIBILITY_TOL), (name, m)
+    D = displacement_matrices(points)
+    if load_case is not None:
+        assert np.all(constraint_margins(res.x, D, points[:, 1], load_case) >= -FEASIBILITY_TOL)
+    assert res.objective == pytest.approx(float(objective(res.x, D)))
+    fb = FourBar(**res.mechanism)
+    assert fb.grashof_type == res.grashof_type == "crank-rocker"
+    lo, hi = fb.transmission_angle_range()
+    assert (lo, hi) == pytest.approx(res.transmission_angle_range)
+    assert mu[0] - 1e-6 <= lo < hi <= mu[1] + 1e-6
+    sampled_mu = fb.transmission_angle(np.linspace(0, 2 * np.pi, 3601))   # the whole turn assembles
+    assert mu[0] - 1e-6 <= sampled_mu.min() and sampled_mu.max() <= mu[1] + 1e-6
+    ca = fb.crank_angles(D)
+    assert not ca.branch_defect and not res.branch_defect
+    assert not ca.order_defect and not res.order_defect
+    assert 1 <= res.n_feasible <= res.n_starts
+
+
+def test_rigid_synthesis_recovers_a_known_crank_rocker():
+    mech, pts = sampled(THETAS)
+    res = integrated_synthesis(pts, None, n_starts=12, seed=1)
+    assert_feasible(res, pts, None)
+    assert res.objective < 1e-20
+    x_true = np.concatenate([mech[k] for k in ("a0", "a1", "b0", "b1")])
+    assert np.allclose(res.x, x_true, atol=1e-8)                # over-determined (6 poses): unique
+    assert res.pose_error.worst < 1e-9
+    assert np.all(np.abs(res.pose_error.rotation_error) < 1e-7)
+    assert res.pose_error.elastic_max_distance is None          # rigid: no load case
+    assert set(res.margins) >= {"branch", "order: step", "transmission: mu >= mu_min"}
+
+
+def test_poses_met_clockwise_and_on_the_other_branch():
+    """The crank may turn either way, and either assembly branch may be the right one."""
+    mech, pts = sampled(THETAS[::-1], branch=-1)
+    res = integrated_synthesis(pts, None, n_starts=12, seed=2)
+    assert_feasible(res, pts, None)
+    assert res.objective < 1e-20 and res.pose_error.worst < 1e-9 and res.pose_error.branch == -1
+
+
+def test_executor_gives_the_same_answer_and_no_feasible_start_is_reported():
+    mech, pts = sampled(THETAS)
+    seq = integrated_synthesis(pts, None, n_starts=4, seed=3, order=False)
+    with ThreadPoolExecutor(2) as pool:
+        par = integrated_synthesis(pts, None, n_starts=4, seed=3, order=False, executor=pool)
+    assert np.array_equal(seq.x, par.x) and seq.n_feasible == par.n_feasible
+    assert np.array_equal(seq.start_objectives, par.start_objectives)
+    assert "order: step" not in seq.margins
+    bad = integrated_synthesis(pts, None, n_starts=2, seed=0, options={"maxiter": 1})
+    assert not bad.success and bad.n_feasible == 0 and "no feasible start" in bad.message
+
+
+def test_pose_error_is_zero_on_own_poses_and_grows_with_a_perturbed_pivot():
+    mech, pts = sampled(THETAS)
+    pe = pose_error(mech, pts)
+    assert pe.branch == 1
+    assert pe.worst < 1e-9 and np.all(np.abs(pe.rotation_error) < 1e-7)
+    assert np.allclose(np.mod(pe.theta - THETAS + np.pi, 2 * np.pi) - np.pi, 0.0, atol=1e-9)
+    # the same angles as FourBar.crank_angles (its refined least-squares fit on each pose's branch)
+    ca = FourBar(**mech, coupler_points=pts[0]).crank_angles(displacement_matrices(pts))
+    assert np.allclose(np.mod(pe.theta - ca.theta + np.pi, 2 * np.pi) - np.pi, 0.0, atol=1e-9)
+    # same answer from a FourBar and from the design vector
+    x = np.concatenate([mech[k] for k in ("a0", "a1", "b0", "b1")])
+    assert pose_error(FourBar(**mech), pts).worst < 1e-9 and pose_error(x, pts).worst < 1e-9
+    errs = []
+    for delta in (0.01, 0.05, 0.2):
+        bad = dict(mech, b0=mech["b0"] + (delta, 0.0))
+        errs.append(pose_error(bad, pts).worst)
+    assert errs[0] > 1e-4 and errs[0] < errs[1] < errs[2]
+    bad = dict(mech, a0=mech["a0"] + (0.0, 0.05))
+    assert pose_error(bad, pts).worst > 1e-3
+
+
+def test_pose_error_on_the_other_branch_and_bad_input():
+    mech, pts = sampled(THETAS, branch=-1)
+    pe = pose_error(mech, pts)
+    assert pe.branch == -1 and pe.worst < 1e-9
+    assert pose_error(mech, pts, branch=1).worst > 0.1          # the other circuit misses the poses
+    with pytest.raises(ValueError):
+        pose_error(np.zeros(7), pts)
+    with pytest.raises(ValueError):
+        integrated_synthesis(pts, None, grashof="double-crank", n_starts=2)
+    with pytest.raises(ValueError):
+        integrated_synthesis(pts, None, n_starts=0)
+    with pytest.raises(ValueError):
+        integrated_synthesis(pts, None, mu_min=100.0, mu_max=90.0, n_starts=2)
+
+
+def test_elastic_pose_error_of_the_paper_mechanism():
+    ex = paper_example()
+    pe = pose_error(ex.mechanism_corrected, ex.points, ex.load_case)
+    assert pe.max_distance[0] < 1e-9                          # pose 1 defines the coupler
+    assert pe.worst > 0.1                                     # the paper's mechanism misses poses 5-8
+    assert pe.elastic_max_distance is not None and pe.elastic_note == ""
+    # the deflection moves the coupler points, by a small amount
+    moved = np.linalg.norm(pe.elastic_points - pe.points, axis=-1)
+    assert np.all(moved > 0) and np.all(moved < 0.1)
+
+
+def _check_paper_conditions(res, ex):
+    """Every condition of the paper's example, checked with the statics and elastic modules at
+    the prescribed poses (where constraints 18, 21, 25 act) and at the configurations reached."""
+    lc, pts = ex.load_case, ex.points
+    D = displacement_matrices(pts)
+    assert_feasible(res, pts, lc)
+    m = res.mechanism
+    hom = lambda p: np.append(p, 1.0)  # noqa: E731
+    a1j = np.array([Dj[:2] @ hom(m["a1"]) for Dj in D])
+    b1j = np.array([Dj[:2] @ hom(m["b1"]) for Dj in D])
+    pe = res.pose_error
+    ca = FourBar(**m, coupler_points=pts[0]).crank_angles(D)        # pose_error's 1-D fit agrees
+    assert np.allclose(np.mod(pe.theta - ca.theta + np.pi, 2 * np.pi) - np.pi, 0.0, atol=1e-5)
+    for a1, b1, q in ((a1j, b1j, pts[:, 1]), (None, None, pe.points[:, 1])):
+        if a1 is None:                                         # reached configurations
+            asm = FourBar(**m).assemble(pe.theta, branch=pe.branch)
+            a1, b1 = asm.a1, asm.b1
+        s = static_loads(m["a0"], a1, m["b0"], b1, q, lc.force)
+        slack = 1.0 if q is pts[:, 1] else 1.02                # reached poses differ a little
+        assert np.all(np.abs(s.torque) <= lc.tau_max * slack)
+        L = np.linalg.norm(a1 - m["a0"], axis=-1)
+        defl = np.abs(cantilever_deflection(s.crank_transverse_load, L, lc.crank.E, lc.crank.second_moment))
+        assert np.all(defl <= lc.delta_max * slack)
+        Lf = np.linalg.norm(b1 - m["b0"], axis=-1)
+        assert np.all(s.follower_force <= euler_critical_load(lc.follower.E, lc.follower.second_moment, Lf) * slack)
+    assert pe.elastic_max_distance is not None
+    assert np.all(np.isfinite(pe.elastic_max_distance))
+    paper = pose_error(ex.mechanism_corrected, pts, lc)
+    assert res.objective < float(objective(ex.design_vector(), D))
+    assert pe.worst < paper.worst
+
+
+def test_paper_example_integrated_few_starts():
+    ex = paper_example()
+    res = integrated_synthesis(ex.points, ex.load_case, n_starts=24, seed=3)
+    _check_paper_conditions(res, ex)
+
+
+def test_paper_example_integrated_default_run():
+    """The run the reproduce report uses (64 starts, seed 0), on two worker processes."""
+    ex = paper_example()
+    with ProcessPoolExecutor(2) as pool:
+        res = integrated_synthesis(ex.points, ex.load_case, seed=0, executor=pool)
+    _check_paper_conditions(res, ex)
+    assert res.n_starts == 64 and res.n_feasible >= 10
+    assert res.objective == pytest.approx(3.1721, abs=1e-3)     # the best of every seed tried
