@@ -32,7 +32,11 @@ from scipy.stats import qmc
 
 from .elastic import LoadCase
 from .kinematics import FourBar, transmission_angle_from_diagonal
-from .objective import CONSTRAINT_NAMES, constraint_jacobian, constraint_margins, objective, objective_gradient
+from .objective import CONSTRAINT_NAMES
+from .objective import _constraint_jacobian as constraint_jacobian
+from .objective import _constraint_margins as constraint_margins
+from .objective import _objective as objective
+from .objective import _objective_gradient as objective_gradient
 from .poses import displacement_matrices, rigid_displacements, validate_points
 
 try:

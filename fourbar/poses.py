@@ -118,8 +118,9 @@ def moved(D, point):
     """A first-pose point moved into every pose: ``D_j hom(point)``, shape (N, 2).
 
     For a moving pivot this is the configuration the synthesis constraints see at pose j
-    (``a1_j = D_j a1``, ``b1_j = D_j b1``).
+    (``a1_j = D_j a1``, ``b1_j = D_j b1``). ``D`` (N, 3, 3) and ``point`` (..., 2) broadcast as
+    arrays: pass points of shape (M, 1, 2) to move M points into all N poses, giving (M, N, 2).
     """
     D = array(D, "D", tail=(3, 3))
     p = array(point, "point", tail=(2,))
-    return np.einsum("...ij,j->...i", D[..., :2, :2], p) + D[..., :2, 2]
+    return np.einsum("...ij,...j->...i", D[..., :2, :2], p) + D[..., :2, 2]

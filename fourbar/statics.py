@@ -22,7 +22,20 @@ import numpy as np
 from ._generated import statics as _gen
 from ._validate import point
 
-__all__ = ["StaticLoads", "static_loads", "LockupError"]
+__all__ = ["StaticLoads", "static_loads", "LockupError", "lockup_mask", "LOCKUP_TOL"]
+
+#: A configuration is a lock-up when ``|a1b1 x b0b1| <= LOCKUP_TOL |a1b1| |b0b1|``.
+LOCKUP_TOL = 1e-9
+
+
+def lockup_mask(a0, a1, b0, b1, lockup_tol=LOCKUP_TOL):
+    """True where a1, b1, b0 are collinear to within ``lockup_tol`` (relative): the lock-up
+    configurations at which eqs 15-17 are singular (the paper's section 9). Arrays (..., 2) broadcast."""
+    a0, a1, b0, b1 = (np.asarray(v, dtype=float) for v in (a0, a1, b0, b1))
+    cross = _gen.lockup_cross(a0[..., 0], a0[..., 1], a1[..., 0], a1[..., 1], b0[..., 0], b0[..., 1],
+                              b1[..., 0], b1[..., 1])
+    scale = np.linalg.norm(b1 - a1, axis=-1) * np.linalg.norm(b1 - b0, axis=-1)
+    return np.abs(cross) <= lockup_tol * scale
 
 
 class LockupError(ValueError):
@@ -58,7 +71,7 @@ class StaticLoads:
         return self.follower_force > 0
 
 
-def static_loads(a0, a1, b0, b1, q, force, lockup_tol=1e-9):
+def static_loads(a0, a1, b0, b1, q, force, lockup_tol=LOCKUP_TOL):
     """Crank torque, follower force and crank loads at one configuration or many.
 
     Parameters
@@ -94,9 +107,7 @@ def static_loads(a0, a1, b0, b1, q, force, lockup_tol=1e-9):
     for (u, v, name) in ((a0, a1, "crank a0-a1"), (b0, b1, "follower b0-b1"), (a1, b1, "coupler a1-b1")):
         if np.any(np.linalg.norm(u - v, axis=-1) == 0):
             raise ValueError(f"the {name} has zero length")
-    cross = _gen.lockup_cross(a0[..., 0], a0[..., 1], a1[..., 0], a1[..., 1], b0[..., 0], b0[..., 1], b1[..., 0], b1[..., 1])
-    scale = np.linalg.norm(b1 - a1, axis=-1) * np.linalg.norm(b1 - b0, axis=-1)
-    locked = np.abs(cross) <= lockup_tol * scale
+    locked = lockup_mask(a0, a1, b0, b1, lockup_tol)
     if np.any(locked):
         where = np.argwhere(np.atleast_1d(locked))[:5].tolist()
         raise LockupError("lock-up configuration: a1, b1 and b0 are collinear (a1b1 x b0b1 = 0), so the "

@@ -22,8 +22,12 @@ from scipy.optimize import minimize
 
 from ._validate import array
 from .elastic import LoadCase
-from .objective import CONSTRAINT_NAMES, constraint_jacobian, constraint_margins, objective, objective_gradient
-from .poses import displacement_matrices, rigid_displacements, validate_points
+from .objective import CONSTRAINT_NAMES
+from .objective import _constraint_jacobian as constraint_jacobian
+from .objective import _constraint_margins as constraint_margins
+from .objective import _objective as objective
+from .objective import _objective_gradient as objective_gradient
+from .poses import displacement_matrices, moved, rigid_displacements, validate_points
 from .statics import static_loads
 
 __all__ = ["COORDINATES", "FEASIBILITY_TOL", "SynthesisResult", "SweepResult", "synthesize", "sweep"]
@@ -31,6 +35,8 @@ __all__ = ["COORDINATES", "FEASIBILITY_TOL", "SynthesisResult", "SweepResult", "
 #: Names of the design coordinates, in the order of the design vector X.
 COORDINATES = ("a0x", "a0y", "a1x", "a1y", "b0x", "b0y", "b1x", "b1y")
 #: A result is feasible when every constraint margin is >= -FEASIBILITY_TOL.
+#: A link shorter than this fraction of the pose size marks a design as degenerate (not a success).
+DEGENERATE_LINK = 1e-3
 FEASIBILITY_TOL = 1e-8
 _METHODS = {m.lower(): m for m in ("SLSQP", "trust-constr", "COBYLA", "COBYQA", "L-BFGS-B", "BFGS",
                                    "TNC", "CG", "Nelder-Mead", "Powell")}
@@ -249,7 +255,7 @@ class _Problem:
         n = self.pts.shape[0]
         if self.lc is None or not np.all(np.isfinite(x)):
             return np.zeros(n, bool)
-        a1, b1 = (np.einsum("nij,j->ni", self.D[:, :2, :2], p) + self.D[:, :2, 2] for p in (x[2:4], x[6:8]))
+        a1, b1 = moved(self.D, x[2:4]), moved(self.D, x[6:8])
 
         def locked(j):
             try:
@@ -270,6 +276,14 @@ class _Problem:
         if locked.size:
             msg.append(f"lock-up configuration (a1, b1, b0 collinear) at pose(s) {locked.tolist()}: "
                        "the statics are singular there")
+        if np.all(np.isfinite(x)):   # a collapsed link is no four-bar, whatever the objective says
+            piv = x.reshape(4, 2)       # a0, a1, b0, b1
+            links = {"crank a0-a1": (0, 1), "coupler a1-b1": (1, 3), "follower b0-b1": (2, 3), "ground a0-b0": (0, 2)}
+            short = [f"{name} ({np.linalg.norm(piv[j] - piv[i]):.3g})" for name, (i, j) in links.items()
+                     if np.linalg.norm(piv[j] - piv[i]) < DEGENERATE_LINK * self.length]
+            if short:
+                msg.append("degenerate design: " + ", ".join(short) + f" shorter than {DEGENERATE_LINK:g} x the "
+                           "pose size; start elsewhere (x0) or bound the pivots apart")
         for k in range(m.shape[1]):
             bad = np.flatnonzero(m[:, k] < -FEASIBILITY_TOL)
             if bad.size and np.isfinite(m[bad, k]).any():
@@ -308,10 +322,11 @@ def _prepare(points, load_case=None, x0=None, bounds=None, fixed=None, method="S
     if options is not None and not hasattr(options, "items"):
         raise ValueError(f"options must be a dict of scipy solver options, got {type(options).__name__}")
     fixed = _fixed_map(fixed)
-    if x0 is None:          # crude default: moving pivots at p1 and r1, fixed pivots two pose sizes below
-        p1, r1 = pts[0, 0], pts[0, 2]
+    if x0 is None:          # crude default: two dyads one pose size either side of pose 1, hanging 2 sizes below
+        c1 = pts[0].mean(axis=0)
         s = float(np.sqrt(np.mean(np.sum((pts.reshape(-1, 2) - pts.reshape(-1, 2).mean(0)) ** 2, 1))))
-        x0 = np.concatenate([p1 - (0, 2 * s), p1, r1 - (0, 2 * s), r1])
+        a1, b1 = c1 - (s, 0.0), c1 + (s, 0.0)
+        x0 = np.concatenate([a1 - (0, 2 * s), a1, b1 - (0, 2 * s), b1])
     x0 = _vector8(x0, "x0")
     for i, v in fixed.items():
         x0[i] = v
@@ -513,10 +528,7 @@ def sweep(points, load_case, values, x0, coordinate="a0x", continuation=False, e
             [executor.submit(_sweep_task, t) for t in tasks]
         results = [r if isinstance(r, SynthesisResult) else r.result() for r in out]
     elif vectorized and first.jac == "exact":
-        with warnings.catch_warnings():
-            warnings.simplefilter("ignore", UserWarning)      # warned once by the first _prepare
-            problems = [first] + [_prepare(*t[:2], x0=t[2], fixed=t[3], **t[4])
-                                  for t in (task(v, x0) for v in vals[1:])]
+        problems = [first] + [_prepare(*t[:2], x0=t[2], fixed=t[3], **t[4]) for t in (task(v, x0) for v in vals[1:])]
         results = _run_lockstep(problems)
     else:
         results = [_sweep_task(task(v, x0)) for v in vals]

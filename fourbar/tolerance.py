@@ -36,7 +36,8 @@ import numpy as np
 from . import fea
 from .elastic import LoadCase, cantilever_deflection, critical_load, euler_critical_load
 from .kinematics import FourBar
-from .objective import CONSTRAINT_NAMES, constraint_margins
+from .objective import CONSTRAINT_NAMES
+from .objective import _constraint_margins as constraint_margins
 from .poses import displacement_matrices, moved, validate_points
 from .statics import static_loads
 
@@ -578,7 +579,7 @@ def _fixed_index(key):
 
 def _kkt_scale(x, pts, lc, lam_s, free):
     """L^4 from grad f = L^4 sum lambda_s grad c over the free coordinates (least squares)."""
-    from .objective import constraint_jacobian, objective_gradient
+    from .objective import _constraint_jacobian as constraint_jacobian, _objective_gradient as objective_gradient
     D = displacement_matrices(pts)
     with np.errstate(all="ignore"):
         g = objective_gradient(x, D)[free]
