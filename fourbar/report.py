@@ -16,7 +16,7 @@ from . import fea
 from .elastic import cantilever_deflection, euler_critical_load
 from .examples import PRINTED, ccw_to_paper_angle, paper_angle_to_ccw, paper_example
 from .kinematics import FourBar
-from .objective import objective
+from .objective import CONSTRAINT_NAMES, constraint_margins, objective
 from .poses import displacement_matrices, moved, rigidity_defect
 from .statics import static_loads
 
@@ -85,6 +85,8 @@ def analyse_mechanism(ex, a0, a1, b0, b1, joint_models=("revolute", "paper")):
     out["printed_angle_loads"] = static_loads(a0, asm.a1, b0, asm.b1, asm.points[:, 1], lc.force)
     # configurations the synthesis constraints see: a1_j = D_j a1, b1_j = D_j b1, q_j prescribed
     out["synthesis_loads"] = static_loads(a0, moved(D, a1), b0, moved(D, b1), pts[:, 1], lc.force)
+    out["synthesis_crank_lengths"] = np.linalg.norm(moved(D, a1) - a0, axis=-1)
+    out["synthesis_margins"] = constraint_margins(np.concatenate([a0, a1, b0, b1]), D, pts[:, 1], lc)
     out["deflections"] = {}
     for jm in joint_models:
         out["deflections"][jm] = fea.deflect(a0, asm.a1, b0, asm.b1, asm.points[:, 1], lc.force, lc.crank,
@@ -95,15 +97,16 @@ def analyse_mechanism(ex, a0, a1, b0, b1, joint_models=("revolute", "paper")):
 def _table2(ex, m):
     lc = ex.load_case
     L_c = m["link_lengths"]["crank"]
-    EI = lc.crank.E * lc.crank.second_moment
     rows = []
     t2 = PRINTED["table2"]
     fits = {"torque": {}, "deflection": {}, "follower_load": {}}
-    for label, loads in (("at the printed crank angles", m["printed_angle_loads"]),
-                         ("at the crank angles that reach Table 3 best", m["table3_angle_loads"]),
-                         ("at the synthesis configurations D_j a1, D_j b1", m["synthesis_loads"])):
+    for label, loads, L in (("at the printed crank angles", m["printed_angle_loads"], L_c),
+                            ("at the crank angles that reach Table 3 best", m["table3_angle_loads"], L_c),
+                            ("at the synthesis configurations D_j a1, D_j b1", m["synthesis_loads"],
+                             m["synthesis_crank_lengths"])):
         T = np.abs(loads.torque)
-        delta = cantilever_deflection(np.abs(loads.crank_transverse_load), L_c, lc.crank.E, lc.crank.second_moment)
+        # eq 22 with the crank length of that configuration (|D_j a1 - a0| varies for the synthesis ones)
+        delta = cantilever_deflection(np.abs(loads.crank_transverse_load), L, lc.crank.E, lc.crank.second_moment)
         rows.append(_row(f"crank torque |T| (in-lb), {label}", t2["torque"], T,
                          "eq 17 with the signed k at each configuration", 0))
         rows.append(_row(f"crank deflection (in), {label}", t2["deflection"], delta,
@@ -120,9 +123,14 @@ def _table2(ex, m):
                          f"note 8: smallest median relative difference; rows off by more than two units of "
                          f"the last printed digit there: {off or 'none'}"))
     # internal consistency of the printed rows: delta = |T| L^2 / (3 E I)
-    implied = np.asarray(t2["torque"]) * L_c**2 / (3 * EI)
+    implied = cantilever_deflection(np.asarray(t2["torque"], float) / L_c, L_c, lc.crank.E, lc.crank.second_moment)
     rows.append(_row("printed deflection vs |T| L^2/(3EI) from the printed torque (in)", t2["deflection"],
                      implied, "READING_NOTES note 8: rows where these differ do not follow eq 22 from their own torque", 4))
+    cm = m["synthesis_margins"]
+    viol = {name: [int(j) + 1 for j in np.flatnonzero(cm[:, k] < 0)] for k, name in enumerate(CONSTRAINT_NAMES)}
+    rows.append(_row("margins of constraints 18, 21, 25 at the synthesis configurations (min per constraint)", None,
+                     cm.min(axis=0), "the paper's mechanism, as its own optimization sees it; violated at poses: "
+                     + "; ".join(f"{k}: {v or 'none'}" for k, v in viol.items()), 3))
     return rows
 
 
@@ -131,14 +139,22 @@ def _table3(ex, m):
     rigid = m["printed_angle_points"]
     for jm, d in m["deflections"].items():
         err = np.linalg.norm(d.coupler_points - ex.table3, axis=-1).max(axis=-1)
-        rows.append(_row(f"max |p,q,r - Table 3| per pose, elastic ({jm} joints) (in)", np.zeros(8), err,
-                         "distance of the package's deflected coupler points from the printed Table 3 (x12)", 4))
+        rows.append(_row(f"max |p,q,r - Table 3| per pose, elastic ({jm} joints), at the printed angles (in)", None, err,
+                         "mostly the crank-angle error: the printed angles do not all match Table 3 (see Crank angles)", 4))
         shift = np.linalg.norm(d.coupler_points - rigid, axis=-1).max(axis=-1)
         rows.append(_row(f"elastic shift of the coupler points ({jm} joints) (in)", None, shift,
                          "deflection model (eqs 4-8) at the printed crank angles", 5))
     err_r = np.linalg.norm(rigid - ex.table3, axis=-1).max(axis=-1)
-    rows.append(_row("max |p,q,r - Table 3| per pose, rigid links (in)", np.zeros(8), err_r,
-                     "Table 3 is close to the rigid mechanism at the printed angles; elastic shifts are far smaller", 4))
+    rows.append(_row("max |p,q,r - Table 3| per pose, rigid links, at the printed angles (in)", None, err_r,
+                     f"worst at pose {int(np.argmax(err_r)) + 1}: far above the table's rounding (~0.0006 in), so "
+                     "the printed angle and Table 3 disagree there", 4))
+    first = {jm: float(np.linalg.norm(d.coupler_points[0] - ex.table3[0], axis=-1).max())
+             for jm, d in m["deflections"].items()}
+    first["rigid"] = float(err_r[0])
+    order = sorted(first, key=first.get)
+    rows.append(_row("pose 1 (its printed angle is exact): |p,q,r - Table 3| for " + ", ".join(order) + " (in)", None,
+                     [first[k] for k in order], f"note 7: closest with the '{order[0]}' model; only pose 1 can tell the "
+                     "joint models apart, elsewhere the crank-angle error dominates", 4))
     printed_shift = np.linalg.norm(ex.table3 - ex.points, axis=-1).max(axis=-1)
     rows.append(_row("max |Table 3 - Table 1| per pose (in)", printed_shift, None,
                      "how far the paper's achieved poses are from its prescribed ones", 4))
@@ -182,7 +198,13 @@ def reproduce(pose_scale=12.0, include_synthesis=True, integrated_starts=None):
                         f"note 3: least squares on three conditions, residuals {np.abs(res_a0).max():.1e}; a0x = 5.822 (a typo 5.8200)"))
     th1 = np.degrees(np.arctan2(*(mech["a1"] - a0c)[::-1]))
     reading.append(_row("first crank angle: 180 - (CCW angle of a0->a1) with that a0 (deg)", P["crank_angles"][0],
-                        ccw_to_paper_angle(th1), "note 4: the printed angles are 180 deg minus the usual CCW angle"))
+                        ccw_to_paper_angle(th1), "matches by construction of the fit; the evidence is the residual below"))
+    _, res_plain = consistent_a0(mech["a1"], mech["b0"], P["link_lengths"]["crank"], P["link_lengths"]["ground"],
+                                 P["crank_angles"][0])
+    reading.append(_row("largest residual of that 3-condition fit (two lengths, one angle): paper angle = 180 - CCW",
+                        None, np.abs(res_a0).max(), "note 4: consistent to the four-decimal rounding of the data", 6))
+    reading.append(_row("largest residual of the same fit with paper angle = plain CCW angle", None,
+                        np.abs(res_plain).max(), "note 4: no a0 satisfies the lengths and the angle read the usual way", 6))
     reading.append(_row("first crank angle: plain CCW angle of a0->a1 (deg)", P["crank_angles"][0], th1,
                         "note 4: the usual convention does not give the printed angle"))
     # pose scale: which reading of Table 1/3 fits the mechanism
@@ -210,8 +232,12 @@ def reproduce(pose_scale=12.0, include_synthesis=True, integrated_starts=None):
              for k in ("crank", "coupler", "follower", "ground")]
     mrows.append(_row("Grashof type", P["grashof_type"], m["grashof_type"], "s + l <= p + q with the crank shortest"))
     lo, hi = m["transmission_angle_range"]
-    mrows.append(_row("transmission angle range over a full rotation (deg)", list(P["transmission_angle_limits"]),
-                      [lo, hi], "note 10: closed form at the dead centres; the paper requires 40-140 deg", 2))
+    mu_min, mu_max = P["transmission_angle_limits"]
+    verdict = "within" if (lo >= mu_min and hi <= mu_max) else \
+        f"violates it ({', '.join(t for t, bad in ((f'min {lo:.1f} < {mu_min:g}', lo < mu_min), (f'max {hi:.1f} > {mu_max:g}', hi > mu_max)) if bad)})"
+    mrows.append(_row("transmission angle range over a full rotation (deg)", None, [lo, hi],
+                      f"note 10: closed form at the dead centres; the paper requires {mu_min:g}-{mu_max:g} deg and "
+                      f"says its mechanism meets it; the range {verdict}", 2))
     pcr = euler_critical_load(ex.load_case.follower.E, ex.load_case.follower.second_moment, L["follower"])
     mrows.append(_row("follower critical load P_cr (lbf)", P["P_cr"], pcr,
                       "note 9: eq 19 with d = 3/16 in, L = 3.8685 in, E = 29e6 psi", 1))

@@ -59,7 +59,7 @@ def sections(ex, m, integrated_starts=None):
     sw = synthesis.sweep(ex.points, ex.load_case, ex.sweep_values, ex.initial_guess, coordinate="a0x")
     out["timings"]["sweep_s"] = time.perf_counter() - t
     best = sw.best() if np.any(sw.success) else None
-    srows = [_row("sweep points solved (a0x = -2.00:0.05:2.00)", 81, int(np.sum(sw.success)),
+    srows = [_row(f"sweep points solved of {len(sw.values)} (a0x = -2.00:0.05:2.00)", None, int(np.sum(sw.success)),
                   "SLSQP on the generated exact gradients, from the paper's initial guesses", 0)]
     if best is not None:
         srows.append(_row("a0x of the best sweep point", None, best.x[0], "smallest objective 26 of the sweep", 2))
@@ -127,14 +127,15 @@ def sections(ex, m, integrated_starts=None):
         brows += [
             _row("Grashof type", P["grashof_type"], res.grashof_type, "a constraint of the optimization; checked by FourBar"),
             _row("transmission angle range over a full rotation (deg)", list(P["transmission_angle_limits"]), [lo, hi],
-                 "required 40-140 deg; the paper's mechanism reaches [31.6, 95.2]", 2),
+                 "required {:g}-{:g} deg; the paper's mechanism reaches [{:.1f}, {:.1f}]".format(
+                     *P["transmission_angle_limits"], *m["transmission_angle_range"]), 2),
             _row("branch / order defect", "none", ", ".join(n for n, on in (("branch defect", res.branch_defect),
                                                                              ("order defect", res.order_defect)) if on) or "none",
                  "FourBar.crank_angles at the prescribed poses"),
             _row("max crank torque at the reached poses (in-lb)", P["tau_max"], chk["torque"].max(), "limit tau_max (eq 18)", 0),
             _row("max crank deflection at the reached poses (in)", P["delta_max"], chk["deflection"].max(), "limit delta_max (eq 25)", 4),
-            _row("max follower compression at the reached poses vs P_cr (lbf)", chk["P_cr"], chk["follower_force"].max(),
-                 "eq 21: compression below the Euler load of this follower", 0),
+            _row("max follower compression at the reached poses (lbf)", None, chk["follower_force"].max(),
+                 f"eq 21: below the Euler load P_cr = {chk['P_cr']:.0f} lbf of this follower", 0),
             _row("worst pose error, rigid links (in)", pe_paper.worst, pe.worst,
                  "paper: the paper's mechanism; package: the integrated one (max point distance over poses)", 4),
             _row("worst pose error, elastic links (in)", pe_paper.worst_elastic, pe.worst_elastic,
