@@ -19,6 +19,7 @@ from .synthesis import SweepResult, SynthesisResult, sweep, synthesize
 from .burmester import center_point_curve, circle_point_for, dyad_for_center, exact_dyads
 from .selection import SelectionResult, select
 from .integrated import IntegratedResult, integrated_synthesis, pose_error
+from . import examples, fea, report  # noqa: E402  (modules used as fourbar.fea.deflect, ...)
 
 __version__ = "0.1.0"
 

@@ -20,6 +20,8 @@ def array(value, name, tail=None, min_leading=None):
             raise ValueError(f"{name} must have shape (N, {', '.join(map(str, tail))}) with N >= "
                              f"{min_leading}, got shape {arr.shape}")
     if not np.all(np.isfinite(arr)):
+        if arr.ndim == 0:
+            raise ValueError(f"{name} must be finite, got {float(arr)}")
         bad = np.argwhere(~np.isfinite(arr))[:3].tolist()
         raise ValueError(f"{name} must be finite; non-finite entries at indices {bad}")
     return arr

@@ -171,11 +171,12 @@ def dyad_residuals(points, a0, a1):
     1978), as in eqs 1-2 of the paper.  `a0`, `a1` broadcast with shape (..., 2); the result has
     shape (..., N - 1) in squared length units.
     """
-    D = displacement_matrices(_validate(points))[1:]
+    from .objective import _constant_length_residuals      # the generated eq 1 (one formula, one place)
+    D = displacement_matrices(_validate(points))
     a0, a1 = _as_points2(a0, "a0"), _as_points2(a1, "a1")
-    a1j = np.einsum("jik,...k->...ji", D[:, :2, :2], a1) + D[:, :2, 2]
-    return (np.sum((a1j - a0[..., None, :]) ** 2, axis=-1)
-            - np.sum((a1 - a0) ** 2, axis=-1)[..., None])
+    a0, a1 = np.broadcast_arrays(a0, a1)
+    X = np.concatenate([a0, a1, a0, a1], axis=-1)            # the dyad as both crank and follower
+    return _constant_length_residuals(X, D)[..., 1:, 0]
 
 
 # ----------------------------------------------------------------------------- 4 poses
@@ -239,6 +240,10 @@ def center_point_curve(points, n=721, radius=None):
         arrays can be line-plotted directly.
     """
     prob = _Problem(_validate(points, n_poses=4))
+    if isinstance(n, bool) or not isinstance(n, (int, np.integer)):
+        raise ValueError(f"n must be a whole number of samples, got {n!r}")
+    if radius is not None and not (np.isfinite(radius) and radius > 0):
+        raise ValueError(f"radius must be a positive length (or None for 10x the pose size), got {radius!r}")
     if int(n) < 2:
         raise ValueError(f"n must be at least 2; got {n}")
     rad = 10.0 if radius is None else float(radius) / prob.scale

@@ -65,9 +65,14 @@ def critical_load(E, I, A, L, yield_strength=None):
     pe = euler_critical_load(E, I, L)
     if yield_strength is None:
         return pe
-    slender = np.asarray(L) / np.sqrt(np.asarray(I) / np.asarray(A))
     pj = johnson_critical_load(E, I, A, L, yield_strength)
-    return _scalar(np.where(slender < johnson_slenderness_limit(E, yield_strength), pj, pe))
+    return _scalar(np.where(_johnson_applies(E, I, A, L, yield_strength), pj, pe))
+
+
+def _johnson_applies(E, I, A, L, yield_strength):
+    """True where the column is shorter than Johnson's limit: ``L / sqrt(I/A) < pi sqrt(2 E / sigma_y)``
+    (unchecked inputs: used inside the solvers' loops too)."""
+    return np.asarray(L) / np.sqrt(np.asarray(I) / np.asarray(A)) < _gen.johnson_slenderness_limit(E, yield_strength)
 
 
 def _scalar(x):
@@ -140,6 +145,10 @@ class LoadCase:
     def replace(self, **changes):
         """A copy with some fields changed (``E``/``crank_diameter``/``follower_diameter`` accepted too)."""
         import dataclasses
+        allowed = {f.name for f in dataclasses.fields(self)} | {"E", "crank_diameter", "follower_diameter"}
+        unknown = sorted(set(changes) - allowed)
+        if unknown:
+            raise ValueError(f"LoadCase.replace: unknown field(s) {unknown}; valid: {sorted(allowed)}")
         E = changes.pop("E", None)
         dc = changes.pop("crank_diameter", None)
         dfo = changes.pop("follower_diameter", None)

@@ -41,7 +41,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from fourbar._generated.elements import axial_element_local, element_rotation, frame_element_local
+from fourbar._validate import point
 from fourbar.elastic import solid_round_area, solid_round_second_moment
+from fourbar.statics import lockup_mask
 
 __all__ = ["JOINT_MODELS", "Deflection", "section_properties", "element_stiffness", "assemble",
            "solve", "mechanism_stiffness", "deflect", "deflect_poses", "transform_comparison"]
@@ -72,7 +74,10 @@ def section_properties(section):
         except (TypeError, ValueError):
             raise ValueError(f"section must have .E and .diameter or be an (E, diameter) pair, "
                              f"got {section!r}") from None
-    E, d = float(E), float(d)
+    try:
+        E, d = float(E), float(d)
+    except (TypeError, ValueError):
+        raise ValueError(f"section: E and diameter must be numbers, got {section!r}") from None
     if not (np.isfinite(E) and np.isfinite(d) and E > 0 and d > 0):
         raise ValueError(f"section needs finite positive E and diameter, got E={E}, d={d}")
     return E, float(solid_round_area(d)), float(solid_round_second_moment(d))
@@ -262,16 +267,18 @@ def deflect(a0, a1, b0, b1, q, force, crank, follower, coupler_points=None,
     Raises ValueError on zero-length links, coincident nodes, a lock-up (a1, b1, b0 collinear,
     revolute model) or any other singular stiffness matrix.
     """
-    a0, a1, b0, b1, q, force = np.broadcast_arrays(
-        *(np.asarray(x, float) for x in (a0, a1, b0, b1, q, force)))
+    named = {n: point(v, n) for n, v in (("a0", a0), ("a1", a1), ("b0", b0), ("b1", b1), ("q", q), ("force", force))}
+    try:
+        a0, a1, b0, b1, q, force = np.broadcast_arrays(*named.values())
+    except ValueError:
+        raise ValueError("a0, a1, b0, b1, q and force must broadcast together; got shapes "
+                         + ", ".join(f"{n} {v.shape}" for n, v in named.items())) from None
     K, labels, fixed, elements = mechanism_stiffness(a0, a1, b0, b1, q, crank, follower,
                                                       joint_model, coupler_stiffness_factor)
     if joint_model == "revolute":
-        a1b1, b0b1 = b1 - a1, b1 - b0
-        sin = _cross(a1b1, b0b1) / (np.linalg.norm(a1b1, axis=-1) * np.linalg.norm(b0b1, axis=-1))
-        locked = ~(np.abs(sin) >= LOCKUP_SIN)
+        locked = lockup_mask(a0, a1, b0, b1, LOCKUP_SIN)          # the one lock-up test (fourbar.statics)
         if np.any(locked):
-            where = _where(np.argwhere(np.atleast_1d(locked))[0]) if sin.ndim else ""
+            where = _where(np.argwhere(np.atleast_1d(locked))[0]) if locked.ndim else ""
             raise ValueError(f"singular stiffness matrix{where}: lock-up, a1, b1 and b0 are "
                              "collinear (the follower cannot resist the coupler's rotation about a1)")
     n = K.shape[-1]

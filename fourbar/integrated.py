@@ -37,12 +37,9 @@ from .objective import _constraint_jacobian as constraint_jacobian
 from .objective import _constraint_margins as constraint_margins
 from .objective import _objective as objective
 from .objective import _objective_gradient as objective_gradient
-from .poses import displacement_matrices, rigid_displacements, validate_points
+from .poses import displacement_matrices, moved, rigid_displacements, validate_points
 
-try:
-    from .fea import deflect as _deflect
-except ImportError:                                  # pragma: no cover - fea is optional here
-    _deflect = None
+from .fea import deflect as _deflect
 
 __all__ = ["PoseError", "IntegratedResult", "pose_error", "integrated_synthesis", "FEASIBILITY_TOL"]
 
@@ -54,7 +51,6 @@ _GRASHOF_NAMES = ("grashof: crank < coupler", "grashof: crank < follower", "gras
 _LOCKED = -1e6
 
 
-_hom = lambda p: np.concatenate([p, np.ones(p.shape[:-1] + (1,))], -1)  # noqa: E731
 _cross = lambda u, v: u[..., 0] * v[..., 1] - u[..., 1] * v[..., 0]  # noqa: E731
 _norm = lambda u: np.hypot(u[..., 0], u[..., 1])  # noqa: E731
 
@@ -70,6 +66,8 @@ class PoseError:
     prescribed points to those reached. ``elastic_*``: the same with the coupler points moved
     by :func:`fourbar.fea.deflect` at each reached configuration (same crank angles); None
     without a load case, and ``elastic_note`` says why when the model could not be evaluated.
+    ``reachable`` (N,): False where the crank cannot assemble near a pose on ``branch``; such a
+    pose's distances are ``inf`` (and its rotation error NaN), and ``note`` names it.
     """
     theta: np.ndarray
     branch: int
@@ -82,6 +80,8 @@ class PoseError:
     elastic_max_distance: np.ndarray = None
     elastic_rotation_error: np.ndarray = None
     elastic_note: str = ""
+    reachable: np.ndarray = None
+    note: str = ""
 
     @property
     def worst(self):
@@ -122,11 +122,25 @@ class IntegratedResult:
     start_objectives: np.ndarray
 
 
+def _number(value, name):
+    """A finite float, or a ValueError naming the argument."""
+    try:
+        v = float(value)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be a number, got {value!r}") from None
+    if not np.isfinite(v):
+        raise ValueError(f"{name} must be finite, got {value!r}")
+    return v
+
+
 def _as_fourbar(mech, points):
     """A FourBar carrying the first pose's coupler points from a FourBar, dict or 8-vector."""
     if isinstance(mech, FourBar):
         piv = (mech.a0, mech.a1, mech.b0, mech.b1)
     elif hasattr(mech, "keys"):
+        missing = [k for k in ("a0", "a1", "b0", "b1") if k not in mech]
+        if missing:
+            raise ValueError(f"fourbar_or_pivots: the dict lacks {missing}; give a0, a1, b0 and b1")
         piv = tuple(mech[k] for k in ("a0", "a1", "b0", "b1"))
     else:
         x = np.asarray(mech, float)
@@ -171,6 +185,10 @@ def pose_error(fourbar_or_pivots, points, load_case=None, branch=None, grid=720)
     """
     pts = validate_points(points, "points")
     fb = _as_fourbar(fourbar_or_pivots, pts)
+    if branch is not None and branch not in (1, -1):
+        raise ValueError(f"branch must be +1, -1 or None (the first pose's), got {branch!r}")
+    if isinstance(grid, bool) or not isinstance(grid, (int, np.integer)) or grid < 8:
+        raise ValueError(f"grid must be a whole number >= 8 (angles of the global search), got {grid!r}")
     br = int(branch if branch is not None else (fb.branch or 1))
     th = np.linspace(0.0, 2 * np.pi, int(grid), endpoint=False)[None, :].repeat(len(pts), 0)
     width, rows = np.pi / grid, np.arange(len(pts))
@@ -182,13 +200,18 @@ def pose_error(fourbar_or_pivots, points, load_case=None, branch=None, grid=720)
         width /= 10.0
     theta = np.mod(best, 2 * np.pi)
     asm = fb.assemble(theta, branch=br, check=False)
-    reached, dist = asm.points, _norm(asm.points - pts)
+    ok = np.asarray(asm.assembled, bool)
+    reached = asm.points
+    with np.errstate(invalid="ignore"):
+        dist = np.where(ok[:, None], _norm(reached - pts), np.inf)     # inf: documented "unreachable"
+        rot = np.where(ok, _fit_rotation(pts, reached), np.nan)
     out = dict(theta=theta, branch=br, points=reached, distance=dist, max_distance=dist.max(-1),
-               rotation_error=_fit_rotation(pts, reached))
+               rotation_error=rot, reachable=ok)
+    if not ok.all():
+        out["note"] = (f"pose(s) {(np.flatnonzero(~ok) + 1).tolist()} cannot be reached on branch {br}: "
+                       "the crank does not turn far enough; their distances are inf")
     if load_case is not None:
-        if _deflect is None:
-            out["elastic_note"] = "fourbar.fea is not available"
-        elif not np.all(asm.assembled):
+        if not np.all(asm.assembled):
             out["elastic_note"] = "a pose could not be reached on this branch"
         else:
             try:
@@ -238,8 +261,8 @@ class _Start:
         (self.pts, self.D, self.lc, x0, self.bounds, self.mu, self.margin, self.length,
          self.order, self.options, signs) = task
         self.q, self.x0 = self.pts[:, 1], np.asarray(x0, float)
-        a1j = self.D[0, :2] @ _hom(self.x0[2:4])
-        cr = _cross(self.x0[4:6] - a1j, self.D[0, :2] @ _hom(self.x0[6:8]) - a1j)
+        a1j = moved(self.D[0], self.x0[2:4])
+        cr = _cross(self.x0[4:6] - a1j, moved(self.D[0], self.x0[6:8]) - a1j)
         self.s_branch, self.s_order = signs if signs is not None else (1.0 if cr >= 0 else -1.0, None)
         self.h = 1e-6 * self.length
         self._key = None
@@ -353,10 +376,18 @@ def integrated_synthesis(points, load_case, grashof="crank-rocker", mu_min=40.0,
         raise ValueError(f"load_case must be a fourbar.LoadCase or None, got {type(load_case).__name__}")
     if grashof != "crank-rocker":
         raise ValueError(f"grashof: only 'crank-rocker' is formulated, got {grashof!r}")
+    mu_min, mu_max = _number(mu_min, "mu_min"), _number(mu_max, "mu_max")
     if not 0.0 <= mu_min < mu_max <= 180.0:
-        raise ValueError(f"need 0 <= mu_min < mu_max <= 180, got {mu_min!r}, {mu_max!r}")
-    if int(n_starts) < 1:
-        raise ValueError(f"n_starts must be >= 1, got {n_starts!r}")
+        raise ValueError(f"need 0 <= mu_min < mu_max <= 180 (degrees), got mu_min={mu_min!r}, mu_max={mu_max!r}")
+    if isinstance(n_starts, bool) or not isinstance(n_starts, (int, np.integer)) or n_starts < 1:
+        raise ValueError(f"n_starts must be a whole number >= 1, got {n_starts!r}")
+    margin = _number(margin, "margin")
+    if not 0.0 <= margin < 1.0:
+        raise ValueError(f"margin must be in [0, 1), got {margin!r}")
+    if options is not None and not hasattr(options, "items"):
+        raise ValueError(f"options must be a dict of SLSQP options, got {type(options).__name__}")
+    if executor is not None and not hasattr(executor, "map"):
+        raise ValueError(f"executor must have a .map method (concurrent.futures.Executor), got {type(executor).__name__}")
     if displacements not in ("affine", "rigid"):
         raise ValueError(f"displacements must be 'affine' or 'rigid', got {displacements!r}")
     D = displacement_matrices(pts) if displacements == "affine" else rigid_displacements(pts)

@@ -26,6 +26,8 @@ from typing import NamedTuple
 
 import numpy as np
 
+from .poses import moved
+
 __all__ = [
     "GRASHOF_TYPES", "CRANK_ROCKER", "DOUBLE_CRANK", "DOUBLE_ROCKER", "NON_GRASHOF",
     "CHANGE_POINT", "CHANGE_POINT_RTOL", "grashof_type_codes", "crank_fully_rotates",
@@ -397,7 +399,7 @@ class FourBar:
             raise ValueError(f"displacements must have shape (N, 3, 3) or (3, 3), got {D.shape}")
         if not np.allclose(D[:, 2, :], [0.0, 0.0, 1.0], atol=1e-9):
             raise ValueError("displacements: last row of each D_j must be (0, 0, 1)")
-        a1j, b1j = D[:, :2] @ _hom(self._a1), D[:, :2] @ _hom(self._b1)
+        a1j, b1j = moved(D, self._a1), moved(D, self._b1)
         theta_pivot = _wrap(np.arctan2(*(a1j - self._a0).T[::-1]))
         found = self._branch_of(a1j, b1j)
         nonzero = found[found != 0]

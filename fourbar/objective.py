@@ -13,7 +13,6 @@ to be valid and a lock-up must become an infeasible point rather than an error.
 import numpy as np
 
 from ._generated import constraints as _gc
-from ._generated import elastic as _ge
 from ._generated import motion as _gm
 from ._validate import array
 from .poses import d_entries
@@ -58,10 +57,9 @@ def _params(load_case):
 
 def _johnson_poses(xs, ds, load_case):
     """Poses whose follower is shorter than Johnson's slenderness limit (only with a yield strength)."""
+    from .elastic import _johnson_applies
     fo = load_case.follower
-    L = _gc.follower_length(*xs, *ds)
-    r = np.sqrt(fo.second_moment / fo.area)
-    return L / r < _ge.johnson_slenderness_limit(fo.E, load_case.yield_strength)
+    return _johnson_applies(fo.E, fo.second_moment, fo.area, _gc.follower_length(*xs, *ds), load_case.yield_strength)
 
 
 def _johnson_args(q, load_case):

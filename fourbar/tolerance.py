@@ -527,7 +527,7 @@ def resynthesis(points, load_case, x0, fixed=None, units=None, **synth_kwargs):
     tau_max is ``-2 lambda / tau_max`` summed over the active poses. Prices are local: they hold
     for small changes of the limit and the same set of active constraints.
     """
-    from .synthesis import synthesize   # imported here: the module may be under development
+    from .synthesis import synthesize   # imported here: synthesis imports much of the package
 
     pts = validate_points(points, "points")
     if isinstance(x0, FourBar) or hasattr(x0, "keys"):
@@ -547,10 +547,9 @@ def resynthesis(points, load_case, x0, fixed=None, units=None, **synth_kwargs):
     held = {_fixed_index(k) for k in (fixed or {})}
     free = [i for i in range(8) if i not in held]
     lam_s = None if res.multipliers is None else np.asarray(res.multipliers, float)
-    scale, kkt = getattr(res, "objective_scale", None), float("nan")
+    scale, kkt = res.objective_scale, float("nan")
     if lam_s is not None:
-        scale_fit, kkt = _kkt_scale(res.x, pts, load_case, lam_s, free)
-        scale = scale if scale is not None else scale_fit
+        _, kkt = _kkt_scale(res.x, pts, load_case, lam_s, free)      # the KKT residual, as a check
     lam = None if lam_s is None or scale is None else lam_s * scale
     prices = {k: float("nan") for k in LIMITS}
     if res.success and lam_s is not None and not np.any(np.nan_to_num(lam_s)):
@@ -610,8 +609,7 @@ def _infeasible_text(res, pts, lc, u):
         try:
             D = displacement_matrices(pts)
             x = np.asarray(res.x, float)
-            a1j = np.einsum("nij,j->ni", D[:, :2], np.append(x[2:4], 1.0))
-            b1j = np.einsum("nij,j->ni", D[:, :2], np.append(x[6:8], 1.0))
+            a1j, b1j = moved(D, x[2:4]), moved(D, x[6:8])
             T = static_loads(x[0:2], a1j, x[4:6], b1j, pts[:, 1], lc.force).torque
             worst = f" (the last iterate needs |T| up to {np.abs(T).max():.0f}{u['torque']})"
         except ValueError:
