@@ -379,7 +379,8 @@ class FourBar:
             instead of the branch each prescribed pose implies; the branch defect is still
             reported from the prescribed poses.
         refine : bool
-            Start from the angle of ``D_j a1`` about ``a0``; if True refine it (shrinking grid
+            If False, the angle of ``D_j a1`` about ``a0``. If True (default), start from the best
+            of that angle and a 1-degree grid over the whole turn, then refine it (shrinking grid
             search within +-45 deg) to the least-squares fit of the coupler points reached to the
             prescribed ``D_j`` images (of a1 and b1 if the FourBar has no coupler points).
 
@@ -416,6 +417,12 @@ class FourBar:
             return np.where(ok, err, np.inf)
 
         theta, rows = theta_pivot.copy(), np.arange(len(D))
+        if refine:  # global start: the best of a 1-degree grid over the whole turn (and the pivot angle)
+            grid = np.concatenate([theta[:, None], np.broadcast_to(np.linspace(0, 2 * np.pi, 360, endpoint=False),
+                                                                   (len(D), 360))], axis=1)
+            c = cost(grid)
+            best = np.argmin(c, axis=1)
+            theta = np.where(np.isfinite(c[rows, best]), grid[rows, best], theta)
         for k in range(11 if refine else 0):  # window +-45 deg, shrinking 22.5x per round
             grid = theta[:, None] + np.linspace(-1.0, 1.0, 91) * (np.pi / 4) / 22.5 ** k
             c = cost(grid)
