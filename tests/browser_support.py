@@ -14,10 +14,10 @@ Used by ``tests/test_browser.py``. What works on these machines is written up in
 * ``drive_first_slider(...)`` opens the notebook in headless chromium, waits for the kernel,
   runs all cells (menu Run > Run All Cells, retried: the first click on a cold server can be
   swallowed), checks that no cell raised, focuses the first ``.widget-slider .noUi-handle``,
-  presses ArrowRight a few times and waits until the watched output (text and ``img`` src of
-  the widget output areas) changes.  A screenshot is always written (success or failure) to
-  a printed path under ``$FOURBAR_SCREENSHOT_DIR`` or a temporary directory, never inside
-  the repository.
+  presses ArrowRight a few times, waits until the watched output (text and ``img`` src of
+  the widget output areas) changes and then until it has settled (no change for 1.5 s).
+  A screenshot is always written (success or failure) to a printed path under
+  ``$FOURBAR_SCREENSHOT_DIR`` or a temporary directory, never inside the repository.
 
 Timeouts are generous (about 120 s per step) so the tests stay reliable on 2 cores.
 """
@@ -320,6 +320,18 @@ _SNAPSHOT_JS = """
 ).join('\\n')
 """
 
+# JS: the readout (the number shown next to it, in the slider's readout_format) of the first
+# slider, the one whose handle is driven.  aria-valuenow is rounded to one decimal by noUiSlider
+# (and is log10 of the value for a FloatLogSlider), so small moves are seen only here.
+_READOUT_JS = """
+() => {
+    const handle = document.querySelector('.widget-slider .noUi-handle');
+    const box = handle && handle.closest('.widget-slider');
+    const readout = box && box.querySelector('.widget-readout');
+    return readout ? readout.textContent.trim() : null;
+}
+"""
+
 # JS: prompt texts of all code cells, e.g. ["[1]:", "[*]:", "[ ]:"].
 _PROMPTS_JS = """
 () => Array.from(document.querySelectorAll('.jp-Notebook .jp-CodeCell .jp-InputPrompt'))
@@ -336,6 +348,8 @@ class SliderRun:
     after: str = ""
     slider_before: str | None = None
     slider_after: str | None = None
+    readout_before: str | None = None
+    readout_after: str | None = None
     timings: dict[str, float] = field(default_factory=dict)
 
 
@@ -543,6 +557,7 @@ def drive_first_slider(
                         raise fail(f"watched output {watch_selector!r} empty or never settled")
                 result.before = before
                 result.slider_before = handle.get_attribute("aria-valuenow")
+                result.readout_before = page.evaluate(_READOUT_JS)
                 step("slider visible, output settled")
 
                 # 6. Focus the first slider handle and press ArrowRight a few times.
@@ -566,9 +581,24 @@ def drive_first_slider(
                         f"(slider aria-valuenow {result.slider_before} -> "
                         f"{handle.get_attribute('aria-valuenow')}); output: {_short(before)}"
                     ) from None
-                result.after = page.evaluate(_SNAPSHOT_JS, watch_selector)
-                result.slider_after = handle.get_attribute("aria-valuenow")
-                step("output changed")
+                # 8. Let it settle: every key press may trigger its own update (continuous sliders),
+                #    and a widget's text and image arrive as separate messages, so the first
+                #    change seen can be an intermediate state.  Wait until the output and the
+                #    slider stay the same for 1.5 s.
+                after = page.evaluate(_SNAPSHOT_JS, watch_selector)
+                slider_after = handle.get_attribute("aria-valuenow")
+                deadline = time.monotonic() + step_timeout
+                stable_since = time.monotonic()
+                while time.monotonic() - stable_since < 1.5:
+                    page.wait_for_timeout(250)
+                    now = (page.evaluate(_SNAPSHOT_JS, watch_selector), handle.get_attribute("aria-valuenow"))
+                    if now != (after, slider_after):
+                        (after, slider_after), stable_since = now, time.monotonic()
+                    if time.monotonic() > deadline:
+                        raise fail(f"watched output never settled after {presses} x ArrowRight")
+                result.after, result.slider_after = after, slider_after
+                result.readout_after = page.evaluate(_READOUT_JS)
+                step("output changed and settled")
             finally:
                 # Always leave a screenshot behind, on success and on failure.
                 with contextlib.suppress(Exception):
@@ -578,7 +608,8 @@ def drive_first_slider(
             browser.close()
     result.timings["total"] = round(time.monotonic() - t_start, 2)
     log(
-        f"slider {result.slider_before} -> {result.slider_after}; output "
+        f"slider {result.slider_before} -> {result.slider_after} (readout {result.readout_before} -> "
+        f"{result.readout_after}); output "
         f"{_short(result.before, 80)!r} -> {_short(result.after, 80)!r}; timings {result.timings}"
     )
     return result

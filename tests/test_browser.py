@@ -3,8 +3,10 @@
 * ``test_browser_harness_slider`` builds a tiny notebook on the fly (``%matplotlib inline``,
   an ``IntSlider`` under ``interact`` that prints its value) and proves the whole harness
   works end to end: server, page, Run All, keyboard on the slider, output change.
-* ``test_browser_tolerance_notebook`` does the same for ``notebooks/07_tolerance.ipynb``
-  (its first ``.widget-slider`` must change a widget output, text or plot).  It is skipped
+* ``test_browser_tolerance_notebook`` does the same for ``notebooks/07_tolerance.ipynb``:
+  its first slider is E of the elastic-tolerance app; after three ArrowRight presses the
+  slider's readout must show a larger E and the app's text a proportionally larger P_cr and
+  proportionally smaller crank deflections and elastic shifts.  It is skipped
   only while that notebook does not exist AND we are not under CI; with ``CI=true`` a
   missing notebook (or a missing chromium) is a failure.
 
@@ -21,6 +23,7 @@ import time
 from pathlib import Path
 
 import nbformat
+import numpy as np
 import pytest
 
 try:  # tests/ is not a package (rootdir-relative "prepend" import mode)...
@@ -129,4 +132,47 @@ def test_browser_tolerance_notebook(jupyterlab, screenshot_path, record_property
     print(f"[browser] tolerance notebook test took {elapsed:.1f} s; steps: {run.timings}")
 
     assert run.before != run.after
+    # The first slider is E of the elastic-tolerance app (a FloatLogSlider, readout ".3g"; its
+    # aria-valuenow is log10 E to one decimal, too coarse for three key presses). Raising E must
+    # stiffen both links: the text shows a larger E, P_cr growing in proportion (eq 19) and every
+    # crank deflection and elastic shift smaller by E_before / E_after (eqs 4-8, 22: linear in 1/E).
+    e_before, e_after = float(run.readout_before), float(run.readout_after)
+    assert e_after > e_before, (run.readout_before, run.readout_after)
+    b, a = _elastic_app_numbers(run.before), _elastic_app_numbers(run.after)
+    print(f"[browser] E {b['E']:.5g} -> {a['E']:.5g}, P_cr {b['P_cr']:.4g} -> {a['P_cr']:.4g} lbf, "
+          f"worst delta {max(b['delta']):.5f} -> {max(a['delta']):.5f} in")
+    # the text computes with the slider's E (readout to 3 significant digits)
+    assert (b["E"], a["E"]) == (pytest.approx(e_before, rel=5e-3), pytest.approx(e_after, rel=5e-3))
+    assert a["E"] > b["E"]
+    ratio = b["E"] / a["E"]
+    assert max(a["delta"]) < max(b["delta"])
+    # the proportions hold to the rounding of the printed numbers: half a unit of the last digit
+    # of the value after plus ratio times that of the value before (P_cr ".4g", delta ".5f",
+    # elastic shift ".3e")
+    def half_unit(v, sig):
+        return 0.5 * 10.0 ** (np.floor(np.log10(abs(v))) - sig + 1)
+    assert a["P_cr"] == pytest.approx(b["P_cr"] / ratio,
+                                      abs=half_unit(a["P_cr"], 4) + half_unit(b["P_cr"], 4) / ratio)
+    for x, y in zip(b["delta"], a["delta"]):
+        assert y == pytest.approx(ratio * x, abs=0.5e-5 * (1 + ratio))
+    for x, y in zip(b["shift"], a["shift"]):
+        assert y == pytest.approx(ratio * x, abs=half_unit(y, 4) + ratio * half_unit(x, 4))
     assert screenshot_path.is_file() and screenshot_path.stat().st_size > 0
+
+
+def _elastic_app_numbers(snapshot: str) -> dict:
+    """E, P_cr and the per-pose crank deflection and elastic shift that the elastic-tolerance
+    app's text shows (``fourbar.widgets.elastic_tolerance_app``: a values line, a P_cr line and a
+    table pose | crank angle | T | margin | delta | margin | R_b | margin | elastic shift)."""
+    start = snapshot.find("values: E = ")
+    assert start >= 0, bs._short(snapshot, 2000)
+    end = snapshot.find("values:", start + 1)
+    block = snapshot[start:end if end > 0 else None]
+    number = r"([-+]?\d+(?:\.\d+)?(?:e[-+]?\d+)?)"
+    rows = [line.split("\t") for line in block.splitlines() if re.match(r"^\d+\t", line)]
+    assert len(rows) == 8 and all(len(r) == 9 for r in rows), bs._short(block, 2000)
+    return {"E": float(re.match(r"values: E = " + number, block).group(1)),
+            "P_cr": float(re.search(r"P_cr = " + number + " lbf", block).group(1)),
+            # the snapshot appends " | <img srcs>" to each element's text: read the leading number
+            "delta": [float(re.match(number, r[4].strip()).group(1)) for r in rows],
+            "shift": [float(re.match(number, r[8].strip()).group(1)) for r in rows]}

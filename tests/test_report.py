@@ -1,6 +1,7 @@
 """The reproduce command: runs on the paper's example, prints paper beside package, writes JSON
 and figures; its findings are computed, not copied."""
 import json
+import re
 import subprocess
 import sys
 import time
@@ -23,14 +24,81 @@ def run(tmp_path_factory):
     return proc.stdout, json.loads((d / "out.json").read_text()), d
 
 
+#: Sections of the JSON report whose rows are printed, in the order the text prints them.
+ROW_SECTIONS = ("reading", "mechanism", "table2", "table3", "crank_angles", "synthesis", "selection", "beyond_paper")
+
+
+def _printed_value(section, quantity):
+    """What PRINTED says the "paper" column of a row must hold, or None for rows without it."""
+    t2, L = PRINTED["table2"], PRINTED["link_lengths"]
+    if section == "table2":
+        for prefix, key in (("crank torque |T| (in-lb), at", "torque"), ("crank deflection (in), at", "deflection"),
+                            ("follower load R_b (lbf, + compression), at", "follower_load")):
+            if quantity.startswith(prefix):
+                return list(t2[key])
+    if section == "crank_angles" and quantity.startswith("crank angle reaching each"):
+        return list(PRINTED["crank_angles"])
+    if section == "mechanism":
+        rows = {f"{k} length (in)": L[k] for k in L}
+        rows.update({"Grashof type": PRINTED["grashof_type"], "follower critical load P_cr (lbf)": PRINTED["P_cr"]})
+        return rows.get(quantity)
+    if section == "reading" and quantity.startswith("first crank angle"):
+        return PRINTED["crank_angles"][0]
+    if section == "reading" and quantity.startswith(("coupler length with", "follower length with")):
+        return L[quantity.split()[0]]
+    return None
+
+
+def _as_text(v, digits):
+    """A printed value as the report's text shows it: fixed point with the row's digits."""
+    if isinstance(v, str):
+        return v
+    if isinstance(v, (list, tuple)):
+        return "[" + ", ".join(_as_text(x, digits) for x in v) + "]"
+    return f"{v:.{digits}f}"
+
+
+def _text_rows(text):
+    """(quantity, paper, package) of every row block of the text report, in order."""
+    pat = re.compile(r"^\* (.+)\n {4}paper: {3}(.*)\n {4}package: (.*)$", re.M)
+    return [m.groups() for m in pat.finditer(text)]
+
+
 def test_text_report_shows_paper_beside_package(run):
-    text, _, _ = run
+    text, rep, _ = run
     for section in ("Reading decisions", "The selected mechanism", "Table 2", "Table 3", "Crank angles",
                     "Synthesis", "Selection", "Integrated synthesis"):
         assert section in text
-    for printed in ("2.0357", "6.8927", "3.8685", "6.1676", "1464.0", "133.5271", "878", "0.0057", "556"):
-        assert printed in text, printed
     assert text.count("reason:") > 30
+    rows = [(sec, r) for sec in ROW_SECTIONS for r in rep[sec]]
+    shown = _text_rows(text)
+    # every JSON row is a block of the text, in the same order
+    assert [q for q, _, _ in shown] == [r["quantity"] for _, r in rows]
+    checked = []
+    for (sec, r), (_, paper_txt, package_txt) in zip(rows, shown):
+        want = _printed_value(sec, r["quantity"])
+        if want is None:
+            continue
+        # the JSON carries the paper's number(s) exactly, and the text prints that whole row
+        assert r["paper"] == want, r["quantity"]
+        assert paper_txt == _as_text(want, r["digits"]), r["quantity"]
+        # ... beside the package's value(s), to the row's digits
+        if isinstance(r["package"], str):
+            assert package_txt == r["package"]
+        else:
+            nums = [float(x) for x in re.findall(r"-?\d+(?:\.\d+)?(?:e[-+]\d+)?", package_txt)]
+            np.testing.assert_allclose(nums, np.ravel(r["package"]), rtol=0, atol=0.5 * 10.0 ** -r["digits"] + 1e-12)
+        checked.append((sec, r["quantity"]))
+    # the rows that must carry the paper's numbers are all there: the four link lengths, the
+    # Grashof type and P_cr; each Table 2 column at the three configurations compared; the crank
+    # angles against Table 1 and Table 3; the reading checks of notes 2 and 4
+    names = [q for _, q in checked]
+    assert {f"{k} length (in)" for k in PRINTED["link_lengths"]} | {"Grashof type", "follower critical load P_cr (lbf)"} \
+        <= {q for s, q in checked if s == "mechanism"}
+    assert sum(s == "table2" for s, _ in checked) == 3 * len(PRINTED["table2"])
+    assert sum(s == "crank_angles" for s, _ in checked) == 2
+    assert any(q.startswith("first crank angle") for q in names)
+    assert any(q.startswith("coupler length with b1y") for q in names)
 
 
 def test_json_has_integrated_mechanism_and_objectives(run):

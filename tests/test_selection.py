@@ -2,6 +2,7 @@
 import numpy as np
 import pytest
 
+from fourbar import examples, synthesis
 from fourbar.kinematics import FourBar
 from fourbar.selection import (APPENDIX2_MODES, FILTERS, _appendix2_keep, _appendix2_loop, candidate_pairs,
                                select, select_bruteforce)
@@ -126,6 +127,91 @@ def test_vectorized_agrees_with_bruteforce(seed, kwargs):
     assert (res.mechanism is None) == (res.removed_by is not None)
 
 
+def reference_selection(loci, appendix2="literal", mu_min=40, mu_max=140, points=None, objective_limit=None,
+                        read_as_one_locus=True):
+    """Section 7 for grashof="crank-rocker", written from the text as plain loops over pairs, sharing
+    no code with fourbar.selection (not even with select_bruteforce): dyads are labelled
+    (locus, sweep point), and each Appendix 2 reading is its sentence in the module notes.
+    Returns ``(pair or None, counts)`` like select_bruteforce (no defect check)."""
+    m = len(loci["a0"])
+    dyads = [("a", j, np.asarray(loci["a0"][j], float), np.asarray(loci["a1"][j], float)) for j in range(m)]
+    dyads += [("b", j, np.asarray(loci["b0"][j], float), np.asarray(loci["b1"][j], float)) for j in range(m)]
+    CRANK = [d[2] for d in dyads]                   # the one continuous fixed-pivot locus
+    names = ["distinct", "grashof", "appendix2", "transmission"] + (["objective"] if objective_limit is not None else [])
+    counts = dict.fromkeys(["candidates"] + names, 0)
+    if points is not None:                          # eq 3: D_j = P_j inv(P_1)
+        P = [np.vstack([np.asarray(p, float).T, np.ones(3)]) for p in points]
+        D = [Pj @ np.linalg.inv(P[0]) for Pj in P]
+    survivors = []
+    for ci, (lc, jc, a0, a1) in enumerate(dyads):
+        for fi, (lf, jf, b0, b1) in enumerate(dyads):
+            if ci == fi or (not read_as_one_locus and (lc, lf) != ("a", "b")):
+                continue
+            counts["candidates"] += 1
+            r, c, f, g = (float(np.hypot(*v)) for v in (a1 - a0, b1 - a1, b1 - b0, b0 - a0))
+            if min(r, c, f, g) == 0.0:
+                continue
+            counts["distinct"] += 1
+            s, l = min(r, c, f, g), max(r, c, f, g)
+            if not (s + l < r + c + f + g - s - l and r == s):      # Grashof, the crank shortest
+                continue
+            counts["grashof"] += 1
+            if appendix2 == "literal":              # the MathCAD loop, `continue` on the inner loop
+                keep = True
+                for j in range(m):
+                    if np.array_equal(a0, CRANK[j]):
+                        continue
+                    if np.array_equal(b0, CRANK[j + m]):
+                        keep = False
+            elif appendix2 == "counterpart":        # drop (b_j, a_j): a sweep solution turned round
+                keep = not (lc == "b" and lf == "a" and jc == jf)
+            elif appendix2 == "same-point":         # keep only (a_j, b_j): the sweep's own solutions
+                keep = lc == "a" and lf == "b" and jc == jf
+            else:
+                keep = True
+            if not keep:
+                continue
+            counts["appendix2"] += 1
+            # a crank-rocker turns fully: mu is extreme at the dead centres, d = g - r and g + r
+            mu = [np.degrees(np.arccos((c * c + f * f - d * d) / (2 * c * f))) for d in (abs(g - r), g + r)]
+            if not (mu_min <= min(mu) and max(mu) <= mu_max):
+                continue
+            counts["transmission"] += 1
+            if objective_limit is not None:         # eq 26: sum over poses 2..N of g_a^2 + g_b^2
+                obj = 0.0
+                for Dj in D[1:]:
+                    obj += (np.sum(((Dj @ [*a1, 1.0])[:2] - a0) ** 2) - r * r) ** 2
+                    obj += (np.sum(((Dj @ [*b1, 1.0])[:2] - b0) ** 2) - f * f) ** 2
+                if obj > objective_limit:
+                    continue
+                counts["objective"] += 1
+            survivors.append((r + c + f + g, ci, fi))
+    for k, name in enumerate(names):
+        if counts[name] == 0:
+            return None, {n: counts[n] for n in ["candidates"] + names[:k + 1]}
+    return min(survivors)[1:], counts
+
+
+@pytest.mark.parametrize("appendix2", ["literal", "counterpart", "same-point", "none"])
+def test_select_agrees_with_a_reference_written_from_the_text(appendix2):
+    """select() against the plain-loop reference, every Appendix 2 reading, several limits."""
+    fb = FourBar(**mechanism(*KNOWN), coupler_points={"p": (1.5, 2.0), "q": (2.0, 2.3), "r": (1.8, 2.8)})
+    points = poses_of(fb, [60, 100, 150, 210, 280])
+    removed, selected, filtered = set(), 0, 0
+    for seed in range(6):
+        loci = random_loci(seed, 7)
+        for kw in ({}, {"mu_min": 30, "mu_max": 150}, {"mu_min": 60, "mu_max": 120},
+                   {"mu_min": 30, "mu_max": 150, "points": points, "objective_limit": 50.0},
+                   {"mu_min": 30, "mu_max": 150, "read_as_one_locus": False}):
+            res = select(**loci, appendix2=appendix2, check_defects=False, **kw)
+            assert (res.pair, res.counts) == reference_selection(loci, appendix2, **kw), (seed, kw)
+            removed.add(res.removed_by)
+            selected += res.pair is not None
+            filtered += res.counts["appendix2"] < res.counts["grashof"]
+    assert selected >= 6 and removed - {None}             # both outcomes exercised
+    assert (filtered > 0) == (appendix2 != "none")        # the reading removed pairs (or, "none", never)
+
+
 def test_agreement_with_poses_objective_limit_and_defects():
     fb = FourBar(**mechanism(*KNOWN), coupler_points={"p": (1.5, 2.0), "q": (2.0, 2.3), "r": (1.8, 2.8)})
     points = poses_of(fb, [60, 100, 150, 210, 280])
@@ -206,16 +292,30 @@ def test_table_is_top_20_and_constants():
     assert set(APPENDIX2_MODES) >= {"literal", "none"} and FILTERS[0] == "distinct"
 
 
-def test_paper_sweep_selection_is_reported():
-    examples = pytest.importorskip("fourbar.examples")
-    synthesis = pytest.importorskip("fourbar.synthesis")
+def test_paper_sweep_selection_is_removed_by_transmission():
+    """On the paper's own sweep nothing survives the transmission-angle filter (READING_NOTES 10):
+    the best near miss, rebuilt as a FourBar from the loci, reaches mu_min < 40 deg."""
     ex = examples.paper_example()
     loci = synthesis.sweep(ex.points, ex.load_case, ex.sweep_values, ex.initial_guess).loci()
     sel = ex.selection
-    res = select(**loci, points=ex.points, grashof=sel.get("grashof", "crank-rocker"),
-                 mu_min=sel.get("mu_min", 40), mu_max=sel.get("mu_max", 140))
-    assert res.counts["candidates"] == 2 * len(loci["a0"]) * (2 * len(loci["a0"]) - 1)
-    assert (res.mechanism is None) == (res.removed_by is not None)
+    assert (sel["grashof"], sel["mu_min"], sel["mu_max"]) == ("crank-rocker", 40.0, 140.0)
+    res = select(**loci, points=ex.points, grashof=sel["grashof"], mu_min=sel["mu_min"], mu_max=sel["mu_max"])
+    m = len(loci["a0"])
+    assert res.counts["candidates"] == 2 * m * (2 * m - 1)
+    assert res.removed_by == "transmission" and res.mechanism is None and res.pair is None
+    assert list(res.counts) == ["candidates", "distinct", "grashof", "appendix2", "transmission"]
     vals = list(res.counts.values())
     assert all(a >= b for a, b in zip(vals, vals[1:]))
-    assert res.summary()
+    assert res.counts["appendix2"] > 0 and res.counts["transmission"] == 0
+    # the first near miss, recomputed from its dyads (dyad k < M: a-locus point k, else b-locus k - M)
+    near = res.near_misses[0]
+    fixed, moving = np.concatenate([loci["a0"], loci["b0"]]), np.concatenate([loci["a1"], loci["b1"]])
+    c, f = int(near["crank_dyad"]), int(near["follower_dyad"])
+    fb = FourBar(fixed[c], moving[c], fixed[f], moving[f])
+    lo, hi = fb.transmission_angle_range()
+    assert fb.grashof_type == "crank-rocker" and lo < 40.0 <= hi <= 140.0
+    r, cl, fl, g = (np.hypot(*v) for v in (moving[c] - fixed[c], moving[f] - moving[c], moving[f] - fixed[f],
+                                             fixed[f] - fixed[c]))
+    assert lo == pytest.approx(np.degrees(np.arccos((cl ** 2 + fl ** 2 - (g - r) ** 2) / (2 * cl * fl))))
+    assert near["mu_min"] == pytest.approx(lo) and near["miss"] == pytest.approx(40.0 - lo, abs=1e-6)
+    assert "Nothing passed" in res.summary() and "'transmission'" in res.summary()

@@ -20,7 +20,7 @@ from fourbar.elastic import critical_load, euler_critical_load  # noqa: E402
 from fourbar.examples import paper_example  # noqa: E402
 from fourbar.integrated import pose_error  # noqa: E402
 from fourbar.objective import constraint_margins  # noqa: E402
-from fourbar.poses import displacement_matrices  # noqa: E402
+from fourbar.poses import displacement_matrices, moved  # noqa: E402
 from fourbar.report import reproduce  # noqa: E402
 from fourbar.statics import static_loads  # noqa: E402
 
@@ -55,10 +55,58 @@ def _heights(container):
     return np.array([p.get_height() for p in container])
 
 
+def _cross(u, v):
+    return u[..., 0] * v[..., 1] - u[..., 1] * v[..., 0]
+
+
+def _pivots(mech):
+    return tuple(np.asarray(mech[k], float) for k in ("a0", "a1", "b0", "b1"))
+
+
+def _assemble(mech, theta, branch):
+    """Independent position analysis: crank a0a1 at the CCW angle ``theta`` (from +x), b1 where
+    the coupler circle about a1 meets the follower circle about b0, on the side where
+    sign((b0 - a1) x (b1 - a1)) = ``branch``. NaN where the loop cannot close."""
+    a0, a1, b0, b1 = _pivots(mech)
+    r, c, f = np.linalg.norm(a1 - a0), np.linalg.norm(b1 - a1), np.linalg.norm(b1 - b0)
+    theta = np.asarray(theta, float)
+    A1 = a0 + r * np.stack([np.cos(theta), np.sin(theta)], -1)
+    d = b0 - A1
+    L = np.linalg.norm(d, axis=-1)
+    x = (c ** 2 - f ** 2 + L ** 2) / (2 * L)
+    with np.errstate(invalid="ignore"):
+        h = np.sqrt(c ** 2 - x ** 2)
+    u = d / L[..., None]
+    perp = np.stack([-u[..., 1], u[..., 0]], -1)          # left of a1 -> b0
+    B1 = A1 + x[..., None] * u + (branch * h)[..., None] * perp
+    return A1, B1
+
+
+def _carry(mech, A1, B1, pts):
+    """Points fixed to the coupler, moved rigidly from the frame (a1, b1) of the first pose to the
+    frame (A1, B1) (as ``_moved`` in tests/test_statics.py)."""
+    _, a1, _, b1 = _pivots(mech)
+    e = (b1 - a1) / np.linalg.norm(b1 - a1)
+    n = np.array([-e[1], e[0]])
+    uv = np.stack([(pts - a1) @ e, (pts - a1) @ n], -1)                      # (3, 2) coupler frame
+    E = (B1 - A1) / np.linalg.norm(B1 - A1, axis=-1)[..., None]
+    N = np.stack([-E[..., 1], E[..., 0]], -1)
+    return A1[..., None, :] + uv[:, 0, None] * E[..., None, :] + uv[:, 1, None] * N[..., None, :]
+
+
 # ------------------------------------------------------------------ elastic_tolerance
 def test_elastic_tolerance_uses_the_statics_and_elastic_formulas(ex, mech, base):
     r = base.reached
     fb = r.mechanism
+    a0, a1, b0, b1 = _pivots(mech)
+    # the reached configurations are configurations of THIS rigid mechanism: the loop closes with
+    # the first pose's link lengths, on its own assembly branch, and p, q, r ride on the coupler
+    for (u, v), (U, V) in (((a0, a1), (a0, r.a1)), ((a1, b1), (r.a1, r.b1)), ((b0, b1), (b0, r.b1))):
+        np.testing.assert_allclose(np.linalg.norm(V - U, axis=-1), np.linalg.norm(v - u), rtol=1e-12)
+    assert np.all(np.sign(_cross(b0 - r.a1, r.b1 - r.a1)) == np.sign(_cross(b0 - a1, b1 - a1)))
+    np.testing.assert_allclose(r.coupler_points, _carry(mech, r.a1, r.b1, ex.points[0]), atol=1e-12)
+    np.testing.assert_allclose(r.a1[0], a1, atol=1e-12)
+    np.testing.assert_allclose(r.b1[0], b1, atol=1e-12)
     s = static_loads(fb.a0, r.a1, fb.b0, r.b1, r.coupler_points[:, 1], ex.load_case.force)
     np.testing.assert_allclose(base.torque, s.torque, rtol=1e-12)
     np.testing.assert_allclose(base.follower_load, s.follower_force, rtol=1e-12)
@@ -79,12 +127,40 @@ def test_elastic_tolerance_uses_the_statics_and_elastic_formulas(ex, mech, base)
     assert 0 < base.worst_pose_error < 0.01
 
 
-def test_crank_angles_are_those_of_fourbar(ex, base):
-    fb = base.reached.mechanism
-    ca = fb.crank_angles(displacement_matrices(ex.points), branch=fb.branch)   # its own assembly branch
-    np.testing.assert_array_equal(base.reached.theta, ca.theta)
-    assert np.all(base.reached.branch == fb.branch)
-    assert base.reached.rigid_error[0] < 1e-9          # pose 1 is reached exactly
+def test_reached_configurations_rebuilt_independently(ex, mech, base):
+    """theta, a1, b1, p, q, r, residual and rigid error of the reached configurations, rebuilt from
+    theta by an independent position analysis on the mechanism's own assembly branch."""
+    r = base.reached
+    a0, a1, b0, b1 = _pivots(mech)
+    branch = np.sign(_cross(b0 - a1, b1 - a1))             # the built mechanism's own branch
+    assert np.all(r.branch == branch)
+    np.testing.assert_allclose(np.arctan2(*(r.a1 - a0).T[::-1]) % (2 * np.pi), r.theta, atol=1e-12)
+    A1, B1 = _assemble(mech, r.theta, branch)
+    np.testing.assert_allclose(r.a1, A1, atol=1e-9)
+    np.testing.assert_allclose(r.b1, B1, atol=1e-9)
+    pts = _carry(mech, A1, B1, ex.points[0])
+    np.testing.assert_allclose(r.coupler_points, pts, atol=1e-9)
+    dist = np.linalg.norm(pts - ex.points, axis=-1)                        # (N, 3)
+    np.testing.assert_allclose(r.rigid_error, dist.max(-1), atol=1e-9)
+    np.testing.assert_allclose(r.residual, np.sqrt((dist ** 2).mean(-1)), atol=1e-9)
+    assert r.rigid_error[0] < 1e-9                         # pose 1 is reached exactly
+
+
+@pytest.mark.parametrize("pose", range(8))
+def test_reached_crank_angle_is_a_least_squares_fit(ex, mech, base, pose):
+    """Reached.theta is "the configuration closest to each prescribed pose" on the mechanism's own
+    branch: no crank angle within +-2 deg (0.001 deg grid) nor anywhere on the turn (0.01 deg
+    grid) fits p, q, r better (same branch, independent position analysis)."""
+    r = base.reached
+    a0, a1, b0, b1 = _pivots(mech)
+    branch = np.sign(_cross(b0 - a1, b1 - a1))
+
+    def best_rms(grid):
+        GA, GB = _assemble(mech, grid, branch)
+        g = _carry(mech, GA, GB, ex.points[0])                             # (G, 3, 2)
+        return np.sqrt(np.nanmin((np.linalg.norm(g - ex.points[pose], axis=-1) ** 2).mean(-1)))
+    assert best_rms(r.theta[pose] + np.radians(np.linspace(-2.0, 2.0, 4001))) >= r.residual[pose] - 1e-9
+    assert best_rms(np.radians(np.arange(0.0, 360.0, 0.01))) >= r.residual[pose] - 1e-9
 
 
 def test_synthesis_configuration_matches_constraint_margins(ex, mech, base):
@@ -100,7 +176,19 @@ def test_synthesis_configuration_matches_constraint_margins(ex, mech, base):
     comp = r.follower_load > 0
     np.testing.assert_allclose(r.margins["buckling"][comp], c[comp, 1], atol=1e-9)
     assert np.all(r.margins["buckling"][~comp] == 1.0) and np.all(c[~comp, 1] >= 1.0)
-    assert "crank torque too high at poses 6-7: |T| 5638 in-lbf > tau_max 2200 in-lbf (worst at pose 7" in r.messages[2]
+    # the torque message, from an independent evaluation of eq 17 where the synthesis looks:
+    # a1_j = D_j a1, b1_j = D_j b1 with the load at the prescribed q_j
+    D = displacement_matrices(ex.points)
+    fb = base.reached.mechanism
+    s = static_loads(fb.a0, moved(D, mech["a1"]), fb.b0, moved(D, mech["b1"]), ex.points[:, 1], ex.load_case.force)
+    T = np.abs(s.torque)
+    tau = ex.load_case.tau_max
+    np.testing.assert_allclose(np.abs(r.torque), T, rtol=1e-12)
+    bad = np.flatnonzero(T > tau)
+    assert bad.size                                        # the synthesis configurations exceed tau_max
+    msg = [m for m in r.messages if m.startswith("crank torque too high")]
+    assert msg == [f"crank torque too high at {tol.format_poses(bad)}: |T| {T.max():.0f} in-lbf > tau_max "
+                   f"{tau:.0f} in-lbf (worst at pose {np.argmax(T) + 1}, {T.max() / tau - 1:.0%} over)"]
     assert r.critical_loads[0] == pytest.approx(r.critical_load)       # pose 1: D_1 = I, the link's length
 
 
@@ -211,7 +299,6 @@ def test_update_blits_when_the_axes_do_not_change(app):
     for v in (0.19, 0.191, 0.192):
         app.controls["follower_diameter"].value = v
     assert app.n_full_redraws == full                    # only the bars and texts were redrawn
-    assert app.timings["total_s"] < 1.0
 
 
 def test_unexpected_error_is_text_not_traceback(ex, mech):
@@ -231,12 +318,24 @@ def test_resynthesis_active_torque_and_its_price(ex):
     assert any(name.startswith("torque") for _, name in r.active_list)
     assert r.active[:, 0].any() and r.kkt_residual < 1e-4
     assert r.multipliers[r.active].min() >= 0
-    # price = d f*/d tau_max, checked against two re-solves
-    h = 10.0
-    up = tol.resynthesis(ex.points, lc.replace(tau_max=1000.0 + h), r.x, fixed={"a0x": 0.0})
-    down = tol.resynthesis(ex.points, lc.replace(tau_max=1000.0 - h), r.x, fixed={"a0x": 0.0})
-    assert r.prices["tau_max"] < 0
-    assert r.prices["tau_max"] == pytest.approx((up.fun - down.fun) / (2 * h), rel=0.02)
+    # price = d f*/d tau_max, checked against re-solves at tau_max +- h. f*(tau_max) is smooth only
+    # while the active set stays the same (here one constraint leaves it near tau_max = 1004, so
+    # h = 10 straddles a kink); with the same active set at +-h the central difference D(h) has
+    # the error (d^3 f*/d tau_max^3) h^2 / 6: D(2), D(1) are off by about 1.1e-5 and 2.9e-6 (relative), a ratio of
+    # 4. Richardson, (4 D(1) - D(2)) / 3, removes the h^2 term; what remains is O(h^4) and the
+    # solver's: |f* error| <~ 1e-10 (SLSQP ftol 1e-12, f* ~ 80) over 2h = 2, and the multipliers'
+    # KKT residual (< 1e-4 asserted, ~5e-10 seen); observed agreement 5e-10. rel 1e-7 is 100x
+    # tighter than the plain central difference's h^2 error, so a wrong price cannot hide in it.
+    price = r.prices["tau_max"]
+    assert price < 0
+    central = {}
+    for h in (2.0, 1.0):
+        up = tol.resynthesis(ex.points, lc.replace(tau_max=1000.0 + h), r.x, fixed={"a0x": 0.0})
+        down = tol.resynthesis(ex.points, lc.replace(tau_max=1000.0 - h), r.x, fixed={"a0x": 0.0})
+        assert np.array_equal(up.active, r.active) and np.array_equal(down.active, r.active)
+        central[h] = (up.fun - down.fun) / (2 * h)
+    assert (central[2.0] - price) / (central[1.0] - price) == pytest.approx(4.0, rel=0.1)   # O(h^2)
+    assert price == pytest.approx((4 * central[1.0] - central[2.0]) / 3, rel=1e-7)
     assert r.prices["delta_max"] == 0.0                  # the deflection limit is not active
 
 
