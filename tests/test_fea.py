@@ -2,8 +2,6 @@
 
 Closed forms here are written independently of the generated element matrices on purpose.
 """
-import time
-
 import numpy as np
 import pytest
 from hypothesis import given, settings, strategies as st
@@ -161,15 +159,23 @@ def test_revolute_matches_rigid_statics(seed, factor):
     """The revolute model is statically determinate, so its forces are the rigid-body statics
     exactly, for any stiffness (no need for a huge coupler factor or a stiff follower); the crank
     is a cantilever with a tip force, so eq 22 is exact too. The only error is round-off
-    amplified by the stiffness contrast, about eps / rcond * |F|: ~1e-10 |F| for a coupler
-    factor of 1e3 (checked at 1e-6 relative), ~1e-7 |F| for the default 1e6."""
+    amplified by the stiffness contrast: the solve of K U = f loses about eps / rcond of the
+    load's scale, so every force is checked to eps / rcond * |F| (moments to eps / rcond * |F| L,
+    the deflection to eps / rcond times the deflection under |F|): ~1e-9 |F| for a coupler factor
+    of 1e3, ~1e-6 |F| for the default 1e6. (Over 300 random configurations the error stays below
+    0.55 eps / rcond * |F|; here below 0.18.)
+
+    The error is absolute on the scale of |F|, not relative to each quantity: at the default
+    factor a component that is only 6 % of |F| (seed 1: the follower force and the x-component of
+    the crank load) comes out with a relative error of 1.0e-6 and 1.9e-6, so a per-quantity
+    ``rel=1e-6`` does not hold at factor 1e6 (it does at 1e3, by three orders of magnitude)."""
     cfg = random_config(np.random.default_rng(100 + seed))
     s = static_loads(**cfg, force=F)
     d = fea.deflect(**cfg, force=F, crank=CRANK, follower=FOLLOWER, coupler_stiffness_factor=factor)
     assert d.joint_model == "revolute"
     L = np.linalg.norm(cfg["a1"] - cfg["a0"])
     A, I = round_props(CRANK[1])
-    tol = dict(rel=1e-6, abs=1e-9) if factor < 1e4 else dict(rel=0, abs=10 * EPS / d.rcond)
+    tol = dict(rel=0, abs=EPS / d.rcond)          # on quantities divided by their scale under |F|
     scale = np.linalg.norm(F)
     assert d.follower_force / scale == pytest.approx(float(s.follower_force) / scale, **tol)
     assert d.drive_moment / (scale * L) == pytest.approx(float(s.torque) / (scale * L), **tol)
@@ -282,7 +288,8 @@ def test_sections_as_objects_and_tuples():
         fea.deflect(**cfg, force=F, crank=CRANK, follower=FOLLOWER, joint_model="welded")
 
 
-def test_deflect_poses_vectorized_and_fast():
+def test_deflect_poses_vectorized_equals_per_pose():
+    """Speed is measured in benchmarks/bench_fea.py, not asserted here."""
     rng = np.random.default_rng(21)
     cfgs = [random_config(rng) for _ in range(8)]
     a0, a1s, b0, b1s, qs = (np.array([c[n] for c in cfgs]) for n in ("a0", "a1", "b0", "b1", "q"))
@@ -292,10 +299,6 @@ def test_deflect_poses_vectorized_and_fast():
         one = fea.deflect(a0[i], a1s[i], b0[i], b1s[i], qs[i], F, CRANK, FOLLOWER)
         assert r.U == pytest.approx(one.U, rel=1e-9, abs=1e-15)
         assert r.follower_force == pytest.approx(float(one.follower_force), rel=1e-9)
-    t0 = time.perf_counter()
-    for _ in range(20):
-        fea.deflect_poses(a0, a1s, b0, b1s, qs, F, CRANK, FOLLOWER)
-    assert (time.perf_counter() - t0) / 20 < 10e-3
 
 
 # --- errors -----------------------------------------------------------------------------------
@@ -356,7 +359,7 @@ def test_non_finite_input_raises():
 # --- cross-check against PyNiteFEA ------------------------------------------------------------
 
 def pynite_model(cfg, force, jm, factor):
-    Pynite = pytest.importorskip("Pynite")
+    import Pynite                             # PyNiteFEA is pinned in environment.txt: a missing one fails
     m = Pynite.FEModel3D()
     for n in fea.NODES:
         m.add_node(n, float(cfg[n][0]), float(cfg[n][1]), 0.0)

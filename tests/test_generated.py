@@ -102,6 +102,42 @@ def test_constraint_jacobian_vs_fd(trial):
         assert _rel_err(J[row], fd[row]) < 1e-6, row
 
 
+# A 1/4 in steel follower, yield 36 ksi: Johnson's load applies below L = r_g * pi sqrt(2 E / sigma_y)
+JOHNSON_PARAMS = (29e6, np.pi * 0.25 ** 4 / 64, np.pi * 0.25 ** 2 / 4, 36e3)     # E_f, I_f, A_f, sigma_y
+JOHNSON_LIMIT = 0.25 / 4 * np.pi * np.sqrt(2 * 29e6 / 36e3)                    # ~7.9 in
+
+
+def _random_johnson_pose(rng):
+    """A random pose whose follower is short (Johnson's range) and away from lock-up, where the
+    margin and its gradient are smooth (at lock-up, a1 b1 b0 collinear, both blow up)."""
+    while True:
+        X = rng.normal(0, 2, 8)
+        th = rng.uniform(-1, 1)
+        d = (np.cos(th), -np.sin(th), rng.normal(), np.sin(th), np.cos(th), rng.normal())
+        a1 = np.array([d[0] * X[2] + d[1] * X[3] + d[2], d[3] * X[2] + d[4] * X[3] + d[5]])
+        b1 = np.array([d[0] * X[6] + d[1] * X[7] + d[2], d[3] * X[6] + d[4] * X[7] + d[5]])
+        u, v = b1 - a1, b1 - X[4:6]
+        sin = (u[0] * v[1] - u[1] * v[0]) / (np.linalg.norm(u) * np.linalg.norm(v))
+        if 0.5 < np.linalg.norm(v) < JOHNSON_LIMIT and abs(sin) > 0.1:
+            return X, d
+
+
+@pytest.mark.parametrize("trial", range(20))
+def test_johnson_buckling_margin_gradient_vs_fd(trial):
+    rng = np.random.default_rng(1000 + trial)
+    X, d = _random_johnson_pose(rng)
+    q = rng.normal(0, 2, 2)
+    args = (*d, *q, 0.0, -1000.0, *JOHNSON_PARAMS)
+    assert _generated.constraints.follower_length(*X, *d) < JOHNSON_LIMIT
+    f = lambda x: np.atleast_1d(_generated.constraints.johnson_buckling_margin(*x, *args))  # noqa: E731
+    g = _generated.constraints.johnson_buckling_margin_gradient(*X, *args)
+    assert g.shape == (8,)
+    fd = _fd_jacobian(f, X)[0]
+    assert _rel_err(g, fd) < 1e-6
+    # R_b (eq 15, 20) and L_f do not involve the crank pivot a0: neither does the margin
+    assert np.all(g[:2] == 0.0) and np.abs(fd[:2]).max() < 1e-6 * np.abs(fd).max()
+
+
 def test_wrapped_objective_gradient_vs_fd():
     import fourbar
     from fourbar.examples import paper_example

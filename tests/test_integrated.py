@@ -163,14 +163,17 @@ def _check_paper_conditions(res, ex):
         if a1 is None:                                         # reached configurations
             asm = FourBar(**m).assemble(pe.theta, branch=pe.branch)
             a1, b1 = asm.a1, asm.b1
+        # No slack at the reached configurations either: constraints 18, 21, 25 act only at the
+        # prescribed poses, but the optimum leaves them inactive (utilisations ~0.86, 0.78, 0.78
+        # there; the active constraints are the transmission-angle limits) and the reached
+        # configurations (worst pose error ~0.085 in) use ~0.89, 0.85, 0.82.
         s = static_loads(m["a0"], a1, m["b0"], b1, q, lc.force)
-        slack = 1.0 if q is pts[:, 1] else 1.02                # reached poses differ a little
-        assert np.all(np.abs(s.torque) <= lc.tau_max * slack)
+        assert np.all(np.abs(s.torque) <= lc.tau_max)
         L = np.linalg.norm(a1 - m["a0"], axis=-1)
         defl = np.abs(cantilever_deflection(s.crank_transverse_load, L, lc.crank.E, lc.crank.second_moment))
-        assert np.all(defl <= lc.delta_max * slack)
+        assert np.all(defl <= lc.delta_max)
         Lf = np.linalg.norm(b1 - m["b0"], axis=-1)
-        assert np.all(s.follower_force <= euler_critical_load(lc.follower.E, lc.follower.second_moment, Lf) * slack)
+        assert np.all(s.follower_force <= euler_critical_load(lc.follower.E, lc.follower.second_moment, Lf))
     assert pe.elastic_max_distance is not None
     assert np.all(np.isfinite(pe.elastic_max_distance))
     paper = pose_error(ex.mechanism_corrected, pts, lc)
@@ -178,17 +181,41 @@ def _check_paper_conditions(res, ex):
     assert pe.worst < paper.worst
 
 
-def test_paper_example_integrated_few_starts():
+@pytest.fixture(scope="module")
+def paper_runs():
+    """Two independent runs on the paper's example: 24 starts of seed 3 in this process, and the
+    run the reproduce report uses (64 starts, seed 0) on two worker processes."""
     ex = paper_example()
-    res = integrated_synthesis(ex.points, ex.load_case, n_starts=24, seed=3)
-    _check_paper_conditions(res, ex)
-
-
-def test_paper_example_integrated_default_run():
-    """The run the reproduce report uses (64 starts, seed 0), on two worker processes."""
-    ex = paper_example()
+    few = integrated_synthesis(ex.points, ex.load_case, n_starts=24, seed=3)
     with ProcessPoolExecutor(2) as pool:
-        res = integrated_synthesis(ex.points, ex.load_case, seed=0, executor=pool)
+        default = integrated_synthesis(ex.points, ex.load_case, seed=0, executor=pool)
+    return ex, few, default
+
+
+def _stop_tol(ex, res):
+    """SLSQP stops a start when eq 26 / length^4 changes by less than ftol = 1e-12 (the default
+    options): relative to the objective that is ftol length^4 / f. Runs and starts that end at
+    the same minimum agree to a few times this."""
+    length = float(np.ptp(ex.points.reshape(-1, 2), axis=0).max())
+    return 1e-12 * length ** 4 / res.objective
+
+
+def test_paper_example_integrated_few_starts(paper_runs):
+    ex, few, _ = paper_runs
+    _check_paper_conditions(few, ex)
+
+
+def test_paper_example_integrated_default_run(paper_runs):
+    ex, few, res = paper_runs
     _check_paper_conditions(res, ex)
     assert res.n_starts == 64 and res.n_feasible >= 10
-    assert res.objective == pytest.approx(3.1721, abs=1e-3)     # the best of every seed tried
+    # below the paper's mechanism (eq 26 at its design vector; also in _check_paper_conditions)
+    assert res.objective < float(objective(ex.design_vector(), displacement_matrices(ex.points)))
+    # independent runs (other seed, other starts, with and without an executor) reach the same
+    # optimum, and within each run more than one start reaches it
+    tol = 10 * _stop_tol(ex, res)                                   # ~2e-9
+    assert few.objective == pytest.approx(res.objective, rel=tol)
+    np.testing.assert_allclose(few.x, res.x, rtol=0, atol=1e-5)     # 1e-5 in; Table 1 is rounded to 6e-4 in
+    for run in (few, res):
+        starts = np.asarray(run.start_objectives)
+        assert np.sum(starts <= run.objective * (1 + tol)) >= 2, starts[:4]

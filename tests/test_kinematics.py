@@ -2,7 +2,7 @@
 crank angles of poses with branch and order defects, and input validation."""
 import numpy as np
 import pytest
-from hypothesis import HealthCheck, assume, given, settings
+from hypothesis import HealthCheck, assume, example, given, settings
 from hypothesis import strategies as st
 
 from fourbar.kinematics import (
@@ -11,7 +11,11 @@ from fourbar.kinematics import (
 )
 
 TWO_PI = 2 * np.pi
-PAPER = dict(a0=(5.82, 3.571), a1=(7.224, 5.047), b0=(1.5, -0.829), b1=(0.659, 2.947))
+# The paper's mechanism with b1y = 2.947 (READING_NOTES note 2) and the a0 consistent with every
+# printed length (note 3); the printed a0 = (5.82, 3.571) is rounded (see the first test).
+PAPER = dict(a0=(5.822, 3.571), a1=(7.224, 5.047), b0=(1.5, -0.829), b1=(0.659, 2.947))
+PAPER_PRINTED_A0 = (5.82, 3.571)
+PAPER_LENGTHS = dict(crank=2.0357, coupler=6.8927, follower=3.8685, ground=6.1676)
 
 
 def build(r, c, f, g, theta0=0.7, branch=1, ground_angle=0.0, origin=(0.0, 0.0), points=None):
@@ -52,6 +56,7 @@ def mu_geometric(m, a1, b1):
 CRANK_ROCKER = (1.0, 3.0, 2.5, 3.0)   # s + l = 4 < 5.5, crank shortest
 DOUBLE_CRANK = (3.0, 3.0, 2.5, 1.0)   # ground shortest
 DOUBLE_ROCKER = (3.0, 1.0, 2.5, 3.0)  # coupler shortest
+FOLLOWER_SHORTEST = (3.0, 3.0, 1.0, 2.5)  # s + l = 4 < 5.5, follower shortest: the crank rocks
 NON_GRASHOF = (3.0, 3.5, 4.0, 5.0)    # s + l = 8 > 7.5
 CHANGE_POINT = (2.0, 4.0, 3.0, 5.0)   # s + l = 7 = p + q
 
@@ -74,9 +79,13 @@ def make(spec):
 def test_paper_mechanism_lengths_and_type():
     m = FourBar(**PAPER)
     L = m.link_lengths
-    assert set(L) == {"crank", "coupler", "follower", "ground"}
-    for key, want in zip(("crank", "coupler", "follower", "ground"), (2.0357, 6.8927, 3.8685, 6.1676)):
-        assert isinstance(L[key], float) and L[key] == pytest.approx(want, abs=1.5e-3)
+    assert set(L) == set(PAPER_LENGTHS)
+    for key, want in PAPER_LENGTHS.items():   # printed to 4 decimals: agree to half a unit of the last
+        assert isinstance(L[key], float) and L[key] == pytest.approx(want, abs=5e-5)
+    # the printed a0 is rounded: its crank (and ground) miss the printed lengths by more than 1e-3
+    printed = FourBar(**dict(PAPER, a0=PAPER_PRINTED_A0)).link_lengths
+    assert abs(printed["crank"] - PAPER_LENGTHS["crank"]) > 1e-3
+    assert abs(printed["ground"] - PAPER_LENGTHS["ground"]) > 1e-3
     assert m.grashof_type == "crank-rocker" and m.crank_fully_rotates
     lo, hi = m.transmission_angle_range()
     assert 0 < lo < hi < 180  # the value vs the 40..140 requirement is the reproduction report's business
@@ -131,19 +140,24 @@ def test_unassemblable_angle_raises_naming_it():
 
 @pytest.mark.parametrize("lengths, name", [
     (CRANK_ROCKER, "crank-rocker"), (DOUBLE_CRANK, "double-crank"), (DOUBLE_ROCKER, "double-rocker"),
-    (NON_GRASHOF, "non-grashof"), (CHANGE_POINT, "change-point")])
+    (FOLLOWER_SHORTEST, "double-rocker"), (NON_GRASHOF, "non-grashof"), (CHANGE_POINT, "change-point")])
 def test_grashof_type_hand_built(lengths, name):
-    theta0 = 0.7 if lengths is not DOUBLE_ROCKER else 1.25  # rocker range 29..71 deg
+    # crank ranges from the ground line: coupler shortest 29..71 deg, follower shortest 41..93 deg
+    theta0 = 1.25 if lengths in (DOUBLE_ROCKER, FOLLOWER_SHORTEST) else 0.7
     m = build(*lengths, theta0=theta0, ground_angle=0.25, origin=(0.3, 0.9))
     assert m.grashof_type == name
     assert GRASHOF_TYPES[int(grashof_type_codes(*lengths))] == name
-    assert m.crank_fully_rotates == (name in ("crank-rocker", "double-crank", "change-point"))
+    rotates = name in ("crank-rocker", "double-crank", "change-point")
+    assert m.crank_fully_rotates == rotates
+    # the classification agrees with the position analysis: only a rotating crank assembles everywhere
+    asm = m.assemble(np.linspace(0, TWO_PI, 3601), check=False)
+    assert asm.assembled.all() == rotates
 
 
 def test_grashof_codes_vectorized():
-    table = np.array([CRANK_ROCKER, DOUBLE_CRANK, DOUBLE_ROCKER, NON_GRASHOF, CHANGE_POINT])
+    table = np.array([CRANK_ROCKER, DOUBLE_CRANK, DOUBLE_ROCKER, NON_GRASHOF, CHANGE_POINT, FOLLOWER_SHORTEST])
     codes = grashof_type_codes(*table.T)
-    assert codes.tolist() == [0, 1, 2, 3, 4] and GRASHOF_TYPES[4] == "change-point"
+    assert codes.tolist() == [0, 1, 2, 3, 4, 2] and GRASHOF_TYPES[4] == "change-point"
     follower = np.array([2.5, 1.0, 6.0])[:, None]  # broadcast (3, 1) with (2,)
     out = grashof_type_codes(1.0, 3.0, follower, np.array([3.0, 0.5]))
     assert out.shape == (3, 2)
@@ -167,19 +181,32 @@ def test_transmission_range_dense_sweep_paper():
 
 @settings(max_examples=100, deadline=None, suppress_health_check=[HealthCheck.filter_too_much])
 @given(mechanisms)
+@example((0.5, 7.74625723978791, 0.5, 7.74625723978791, 5.280851404123325, 1, 0.0, (0.0, 0.0)))  # round-off
 def test_transmission_range_property(spec):
     m = make(spec)
     asm = m.assemble(np.linspace(0, TWO_PI, 40001), check=False)
     mu = mu_geometric(m, asm.a1[asm.assembled], asm.b1[asm.assembled])
     lo, hi = m.transmission_angle_range()
-    assert lo - 1e-5 <= mu.min() and mu.max() <= hi + 1e-5  # mu ~ sqrt(rounding) at toggles
+    r, c, f, g = (m.link_lengths[k] for k in ("crank", "coupler", "follower", "ground"))
+    # Round-off: every length and d = |a1 - b0| is a norm of coordinates no larger than S, so it
+    # carries ~4 eps S; cos(mu) then carries <= 8 eps S (c + f) / (c f), and at a toggle
+    # (mu = 0 or 180 deg, where cos is flat) mu carries sqrt(2 * that). E.g. r = f = 0.5,
+    # c = g = 7.75 puts the closed-form minimum at 1.06e-5 deg instead of 0 (bound 2.5e-5).
+    S = np.abs(np.r_[m.a0, m.b0]).max() + r + c + f + g
+    rounding = np.degrees(np.sqrt(16 * np.finfo(float).eps * S * (c + f) / (c * f)))
+    assert lo - rounding <= mu.min() and mu.max() <= hi + rounding
     if m.crank_fully_rotates and 1 < lo and hi < 179:  # dead centres, not toggles: mu quadratic there
         assert mu.min() == pytest.approx(lo, abs=1e-3) and mu.max() == pytest.approx(hi, abs=1e-3)
     else:
         # Extremes at toggles, where mu ~ sqrt(angle step): a grid cannot resolve them, so add the
         # exact crank angles of the reachable limits of d = |a1 - b0| (law of cosines, computed
-        # here independently) nudged inside by a hair, and compare there.
-        r, c, f, g = (m.link_lengths[k] for k in ("crank", "coupler", "follower", "ground"))
+        # here independently) nudged inside by a hair, and compare there. A nudge eps of the crank
+        # angle phi (from the ground line) changes d^2 by 2 r g sin(phi) eps, so cos(mu) by
+        # r g sin(phi) eps / (c f), and mu at a toggle (mu = 0 or 180 deg) moves by
+        # sqrt(2 r g |sin(phi)| eps / (c f)) <= sqrt(2 r g eps / (c f)): the tolerance, for
+        # eps = 1e-10 (1e-4 to 0.016 deg here; over 3000 random cases the deviation reaches 0.99999
+        # of it, at |sin(phi)| = 1). At a dead centre (d = g +- r) mu is smooth, the nudge moves
+        # it by ~1e-10 rad.
         ground = np.arctan2(*(m.b0 - m.a0)[::-1])
         extra = []
         for d in (max(abs(g - r), abs(c - f)), min(g + r, c + f)):
@@ -190,7 +217,8 @@ def test_transmission_range_property(spec):
         asm2 = m.assemble(np.array(extra), check=False)
         mu2 = mu_geometric(m, asm2.a1[asm2.assembled], asm2.b1[asm2.assembled])
         allmu = np.concatenate([mu, mu2])
-        assert allmu.min() == pytest.approx(lo, abs=0.05) and allmu.max() == pytest.approx(hi, abs=0.05)
+        tol = 1.01 * np.degrees(np.sqrt(2 * r * g * 1e-10 / (c * f))) + rounding
+        assert allmu.min() == pytest.approx(lo, abs=tol) and allmu.max() == pytest.approx(hi, abs=tol)
 
 
 def test_transmission_extremes_closed_form_and_vectorized():

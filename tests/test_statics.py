@@ -49,12 +49,17 @@ def _random_mechanism(rng):
 
 @pytest.mark.parametrize("seed", range(40))
 def test_virtual_work(seed):
-    """T dtheta + F . dq = 0 for a small crank rotation of the rigid four-bar (central difference)."""
+    """T dtheta + F . dq = 0 for a small crank rotation of the rigid four-bar (central difference).
+
+    Error budget of dq at h = 1e-6, relative to |T| + |F| |dq|: truncation h^2 |d3q/dtheta3| / 6,
+    ~1e-12; round-off of the re-assembly, about eps |x| / (h sin) with |x| <= ~6 the coordinates
+    and sin >= 0.2 the coupler-follower sine of _random_mechanism: up to ~7e-9 (the worst of 2000
+    seeds is 9.8e-9, round-off dominated: it grows as h shrinks). These 40 seeds reach 1.2e-9."""
     a0, a1, b0, b1, q, f = _random_mechanism(np.random.default_rng(seed))
     h = 1e-6
     dq = (_moved(a0, a1, b0, b1, q, h) - _moved(a0, a1, b0, b1, q, -h)) / (2 * h)
     T = static_loads(a0, a1, b0, b1, q, f).torque
-    assert T * 1.0 + f @ dq == pytest.approx(0.0, abs=1e-6 * (abs(T) + np.linalg.norm(f) * np.linalg.norm(dq)))
+    assert T * 1.0 + f @ dq == pytest.approx(0.0, abs=1e-8 * (abs(T) + np.linalg.norm(f) * np.linalg.norm(dq)))
 
 
 @settings(max_examples=60, deadline=None)

@@ -7,11 +7,10 @@ from concurrent.futures import ProcessPoolExecutor, ThreadPoolExecutor
 
 import numpy as np
 import pytest
-from hypothesis import HealthCheck, given, settings, strategies as st
 
 import fourbar.synthesis as syn
 from fourbar import LoadCase, RoundRod, cantilever_deflection, euler_critical_load, static_loads
-from fourbar.objective import CONSTRAINT_NAMES, constraint_margins
+from fourbar.objective import CONSTRAINT_NAMES, constraint_margins, objective
 from fourbar.poses import displacement_matrices
 from fourbar.synthesis import COORDINATES, SweepResult, SynthesisResult, sweep, synthesize
 
@@ -72,11 +71,15 @@ def independent_margins(x, points, lc):
     return np.array(out)
 
 
-def assert_feasible_if_success(res, points, lc):
-    if res.success:
-        m = constraint_margins(res.x, displacement_matrices(points), points[:, 1], lc)
-        assert np.all(m >= -syn.FEASIBILITY_TOL), res.message
-        assert np.all(res.margins >= -syn.FEASIBILITY_TOL)
+def assert_feasible(res, points, lc):
+    """res succeeded, and its design meets constraints 18, 21, 25 to FEASIBILITY_TOL: by its own
+    margins, by the generated margins recomputed at res.x, and by the independent statics."""
+    assert res.success, res.message
+    tol = syn.FEASIBILITY_TOL
+    assert np.all(res.margins >= -tol)
+    m = constraint_margins(res.x, displacement_matrices(points), points[:, 1], lc)
+    assert np.all(m >= -tol), res.message
+    assert np.all(independent_margins(res.x, points, lc) >= -tol), res.message
 
 
 # --- rigid N-pose synthesis -------------------------------------------------------------------
@@ -150,7 +153,7 @@ def test_loaded_solution_margins_match_independent_statics(force):
     assert res.margins.min() == pytest.approx(0.0, abs=1e-7)   # the torque limit binds
     assert res.fun > 1e-8                                      # at the price of pose accuracy
     assert res.multipliers.shape == (len(POINTS), 3) and res.multipliers.max() > 0
-    assert_feasible_if_success(res, POINTS, lc)
+    assert_feasible(res, POINTS, lc)
 
 
 def test_exact_and_fd_jacobians_reach_the_same_design():
@@ -167,14 +170,25 @@ def test_impossible_torque_limit_is_reported():
     assert np.all(np.isfinite(res.x)) and not np.isnan(res.margins).any()
 
 
-@settings(max_examples=12, deadline=None, suppress_health_check=[HealthCheck.too_slow])
-@given(st.lists(st.floats(-0.6, 0.6), min_size=8, max_size=8), st.floats(300.0, 3000.0))
-def test_every_success_is_feasible(dx, tau_max):
-    lc = load_case(tau_max=tau_max)
-    res = synthesize(POINTS, lc, x0=TRUTH + np.array(dx))
-    assert np.isfinite(res.fun) and not np.isnan(res.margins).any()
-    assert isinstance(res.success, bool) and res.message
-    assert_feasible_if_success(res, POINTS, lc)
+def test_every_success_is_feasible():
+    """Random starts within +-0.6 of the known mechanism, torque limits on both sides of the
+    torque the exact mechanism needs: every success is feasible, and the check is not vacuous
+    (there are successes, among them some where the torque limit is active)."""
+    need = np.sqrt(1 - independent_margins(TRUTH, POINTS, load_case(tau_max=1.0))[:, 0]).max()
+    rng = np.random.default_rng(2009)
+    n_success = n_active = 0
+    for k in range(12):
+        # odd k: below the exact mechanism's torque, which is then infeasible; even k: above it
+        tau_max = need * rng.uniform(0.75, 0.95) if k % 2 else rng.uniform(need, 3000.0)
+        lc = load_case(tau_max=tau_max)
+        res = synthesize(POINTS, lc, x0=TRUTH + rng.uniform(-0.6, 0.6, 8))
+        assert np.isfinite(res.fun) and not np.isnan(res.margins).any()
+        assert isinstance(res.success, bool) and res.message
+        if res.success:
+            assert_feasible(res, POINTS, lc)
+            n_success += 1
+            n_active += bool(res.margins[:, 0].min() < 1e-6)
+    assert n_success >= 1 and n_active >= 1, (n_success, n_active)
 
 
 def test_lockup_is_infeasible_never_nan():
@@ -187,16 +201,20 @@ def test_lockup_is_infeasible_never_nan():
     prob.D = prob.D.copy()
     prob.D[0] = np.eye(3)                                        # exactly collinear: non-finite margins
     x[2:8] = [1.0, 0.0, 5.0, 0.0, 3.0, 0.0]
+    from fourbar import LockupError
+    from fourbar.objective import _constraint_margins
     with np.errstate(all="ignore"):
-        raw = constraint_margins(x, prob.D, prob.q, load_case())
+        raw = _constraint_margins(x, prob.D, prob.q, load_case())       # the solvers' unchecked twin
     assert not np.isfinite(raw[0]).all()
+    with pytest.raises(LockupError, match=r"pose\(s\) \[1\]"):       # the public function says so
+        constraint_margins(x, prob.D, prob.q, load_case())
     res = prob.result(x, None, "probe")
     assert not res.success and "lock-up" in res.message and np.isneginf(res.margins[0]).any()
     assert not np.isnan(res.margins).any()
     assert np.all(np.isfinite(prob.cons(x[prob.free]))) and np.all(np.isfinite(prob.cons_jac(x[prob.free])))
-    out = synthesize(POINTS, load_case(), x0=x)                  # starting there raises nothing
+    out = synthesize(POINTS, load_case(), x0=x)                  # starting there raises nothing,
     assert np.isfinite(out.fun) and not np.isnan(out.margins).any()
-    assert_feasible_if_success(out, POINTS, load_case())
+    assert_feasible(out, POINTS, load_case())                    # and the solver leaves the lock-up
 
 
 def test_scipy_error_is_wrapped(monkeypatch):
@@ -234,8 +252,17 @@ def test_johnson_buckling_with_a_yield_strength():
                    / (2 * h) for e in np.eye(8)], axis=-1)
     np.testing.assert_allclose(J[:, 1], fd[:, 1], rtol=1e-6, atol=1e-8 * np.abs(fd[:, 1]).max())
     res = synthesize(POINTS, lc, x0=X_NEAR)
-    if res.success:
-        assert res.margins.min() >= -1e-8
+    assert res.success, res.message
+    assert res.margins.min() >= -syn.FEASIBILITY_TOL
+    # at the solution the followers are still short, and the margin is still Johnson's
+    a1j = D[:, :2] @ np.append(res.x[2:4], 1)
+    b1j = D[:, :2] @ np.append(res.x[6:8], 1)
+    L = np.linalg.norm(b1j - res.x[4:6], axis=1)
+    assert np.all(L / np.sqrt(fo.second_moment / fo.area) < johnson_slenderness_limit(STEEL, 36e3))
+    Rb = static_loads(res.x[0:2], a1j, res.x[4:6], b1j, POINTS[:, 1], lc.force).follower_force
+    PJ = johnson_critical_load(STEEL, fo.second_moment, fo.area, L, 36e3)
+    np.testing.assert_allclose(res.margins[:, 1], 1 - Rb / PJ, rtol=1e-10)
+    assert np.all(Rb <= PJ * (1 + syn.FEASIBILITY_TOL))
 
 
 # --- bad input ----------------------------------------------------------------------------------
@@ -265,9 +292,16 @@ def test_bad_input_raises(kwargs, match):
         synthesize(**kw)
 
 
-def test_default_x0_runs():
+def test_default_x0_reaches_the_known_mechanism():
+    """The crude default start (two dyads either side of pose 1, hanging below) is far from the
+    mechanism (eq 26 ~ 330 there), yet seven exact poses determine both dyads: SLSQP reaches them."""
+    D = displacement_matrices(POINTS)
+    x0 = syn._prepare(POINTS).x0
+    assert np.abs(x0 - TRUTH).max() > 1.0 and float(objective(x0, D)) > 1.0 * LENGTH ** 4
     res = synthesize(POINTS)
-    assert isinstance(res, SynthesisResult) and np.isfinite(res.fun)
+    assert isinstance(res, SynthesisResult) and res.success, res.message
+    assert res.fun < 1e-10 * LENGTH ** 4
+    np.testing.assert_allclose(res.x, TRUTH, atol=1e-5)
 
 
 # --- sweep --------------------------------------------------------------------------------------
@@ -289,7 +323,7 @@ def test_sweep_lockstep_equals_sequential_and_process_pool():
         np.testing.assert_array_equal(other.success, lock.success)
     assert lock.success.all()
     for r in lock.results:
-        assert_feasible_if_success(r, POINTS, lc)
+        assert_feasible(r, POINTS, lc)
 
 
 def test_sweep_submit_only_executor_and_continuation():
