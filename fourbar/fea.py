@@ -223,8 +223,10 @@ class Deflection:
     the forces the supports apply. ``follower_force``: axial force, positive = compression.
     ``drive_moment``: reaction moment at a0 = the torque the drive applies to the crank (CCW +).
     ``crank_tip_load``: force on the crank at a1; ``crank_transverse_load``: its eq-24 component
-    ``R_a x a0a1/|a0a1|``. ``crank_tip_deflection``: displacement of a1 along the crank's CCW normal
-    ``perp(a0a1)/|a0a1|`` (positive = tip moves CCW about a0). Coupler rigid-body motion, least
+    ``R_a x a0a1/|a0a1|``. ``crank_tip_deflection``: displacement of a1 relative to a0 across the
+    crank, positive in the sense of a positive ``crank_transverse_load`` (clockwise about a0), so
+    that for the revolute model it equals ``cantilever_deflection(R_at, L, E, I)`` (eq 22), sign
+    included. Coupler rigid-body motion, least
     squares over the translations of its nodes a1, q, b1: ``u(x) = coupler_translation +
     coupler_rotation * perp(x - coupler_center)``; ``coupler_fit_residual`` is the RMS distortion.
     ``coupler_points``: the given points moved by that (linearized, small-rotation) motion, so
@@ -299,7 +301,9 @@ def deflect(a0, a1, b0, b1, q, force, crank, follower, coupler_points=None,
     L_c = np.hypot(*np.moveaxis(a1 - a0, -1, 0))
     e_c = (a1 - a0) / L_c[..., None]
     tip_load = end_forces("crank")[..., 3:5]
-    tip_defl = np.sum((U[..., 3:5] - U[..., 0:2]) * _perp(e_c), axis=-1)
+    # measured along -perp(e_c), the direction in which a positive R_at (eq 24) pushes the tip, so
+    # that crank_tip_deflection has the sign of cantilever_deflection(R_at, ...) (eq 22)
+    tip_defl = -np.sum((U[..., 3:5] - U[..., 0:2]) * _perp(e_c), axis=-1)
 
     X = np.stack([a1, q, b1], axis=-2)                              # coupler nodes
     D = np.stack([nodes["a1_coupler"][..., :2], nodes["q"][..., :2], nodes["b1"][..., :2]], axis=-2)

@@ -30,14 +30,14 @@ from .poses import moved
 
 __all__ = [
     "GRASHOF_TYPES", "CRANK_ROCKER", "DOUBLE_CRANK", "DOUBLE_ROCKER", "NON_GRASHOF",
-    "CHANGE_POINT", "CHANGE_POINT_RTOL", "grashof_type_codes", "crank_fully_rotates",
+    "CHANGE_POINT", "ROCKER_CRANK", "CHANGE_POINT_RTOL", "grashof_type_codes", "crank_fully_rotates",
     "transmission_angle_from_diagonal", "transmission_angle_extremes", "Assembly",
     "CrankAngles", "FourBar",
 ]
 
 #: Names of the Grashof types; ``GRASHOF_TYPES[code]`` names a code of `grashof_type_codes`.
-GRASHOF_TYPES = ("crank-rocker", "double-crank", "double-rocker", "non-grashof", "change-point")
-CRANK_ROCKER, DOUBLE_CRANK, DOUBLE_ROCKER, NON_GRASHOF, CHANGE_POINT = range(5)
+GRASHOF_TYPES = ("crank-rocker", "double-crank", "double-rocker", "non-grashof", "change-point", "rocker-crank")
+CRANK_ROCKER, DOUBLE_CRANK, DOUBLE_ROCKER, NON_GRASHOF, CHANGE_POINT, ROCKER_CRANK = range(6)
 #: Relative tolerance on ``s + l == p + q`` for the change-point case.
 CHANGE_POINT_RTOL = 1e-9
 _TWO_PI = 2.0 * np.pi
@@ -75,8 +75,9 @@ def grashof_type_codes(crank, coupler, follower, ground, rtol=CHANGE_POINT_RTOL)
 
     With shortest ``s``, longest ``l`` and the others ``p, q``: change-point when
     ``|s + l - (p + q)| <= rtol (p + q)``; else Grashof when ``s + l < p + q``, and then
-    crank-rocker (crank shortest), double-crank (ground shortest) or double-rocker (coupler or
-    follower shortest); else non-Grashof (triple rocker).
+    crank-rocker (crank shortest), double-crank (ground shortest), double-rocker (coupler
+    shortest) or rocker-crank (follower shortest: the output turns fully, the input crank only
+    rocks); else non-Grashof (triple rocker).
 
     Parameters
     ----------
@@ -87,12 +88,13 @@ def grashof_type_codes(crank, coupler, follower, ground, rtol=CHANGE_POINT_RTOL)
     -------
     ndarray of int
         ``GRASHOF_TYPES[code]`` names each code: 0 crank-rocker, 1 double-crank,
-        2 double-rocker, 3 non-grashof, 4 change-point.
+        2 double-rocker, 3 non-grashof, 4 change-point, 5 rocker-crank.
     """
     links = np.stack(_lengths(crank=crank, coupler=coupler, follower=follower, ground=ground), -1)
     s, l = links.min(-1), links.max(-1)
     pq, shortest = links.sum(-1) - s - l, links.argmin(-1)  # 0 crank, 1 coupler, 2 follower, 3 ground
-    code = np.where(shortest == 0, CRANK_ROCKER, np.where(shortest == 3, DOUBLE_CRANK, DOUBLE_ROCKER))
+    code = np.select([shortest == 0, shortest == 3, shortest == 1], [CRANK_ROCKER, DOUBLE_CRANK, DOUBLE_ROCKER],
+                     ROCKER_CRANK)
     code = np.where(s + l > pq, NON_GRASHOF, code)
     code = np.where(np.abs(s + l - pq) <= rtol * pq, CHANGE_POINT, code)
     return code.astype(np.int64)[()]

@@ -80,7 +80,8 @@ def sections(ex, m, integrated_starts=None):
     t = time.perf_counter()
     loci = sw.loci()
     sel = selection.select(loci["a0"], loci["a1"], loci["b0"], loci["b1"], grashof=ex.selection["grashof"],
-                           mu_min=ex.selection["mu_min"], mu_max=ex.selection["mu_max"], points=ex.points)
+                           mu_min=ex.selection["mu_min"], mu_max=ex.selection["mu_max"], points=ex.points,
+                           load_case=ex.load_case)
     out["timings"]["selection_s"] = time.perf_counter() - t
     sel_rows = [_row(f"candidates after '{k}'", None, v, "selection counts, in the order of Fig. 4", 0)
                 for k, v in sel.counts.items()]

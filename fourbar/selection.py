@@ -57,6 +57,9 @@ _COLUMNS = ("crank_dyad", "follower_dyad", "crank", "coupler", "follower", "grou
             "grashof", "mu_min", "mu_max", "objective")
 _TABLE_ROWS, _NEAR = 20, 5
 
+#: Smallest margin of constraints 18, 21, 25 a candidate may have in the "elastic" filter.
+ELASTIC_TOL = 1e-8
+
 
 @dataclass(frozen=True, eq=False)
 class SelectionResult:
@@ -202,7 +205,7 @@ def _grashof_miss(L, want):
     """How far link lengths (K, 4) miss the Grashof type ``want`` (0 = meets it), per perimeter."""
     s, l, P = L.min(1), L.max(1), L.sum(1)
     excess = (s + l - (P - s - l)) / P
-    need = {"crank-rocker": L[:, 0], "double-crank": L[:, 3], "double-rocker": L[:, 1:3].min(1)}
+    need = {"crank-rocker": L[:, 0], "double-crank": L[:, 3], "double-rocker": L[:, 1], "rocker-crank": L[:, 2]}
     if want in need:
         return np.maximum(excess, 0) + (need[want] - s) / P
     return np.maximum(-excess, 0) if want == "non-grashof" else np.abs(excess)
@@ -282,7 +285,7 @@ def _near(pairs, idx, miss, extra=None):
 
 
 def select(a0, a1, b0, b1, grashof="crank-rocker", mu_min=40, mu_max=140, points=None, read_as_one_locus=True,
-           check_defects=True, objective_limit=None, appendix2="literal"):
+           check_defects=True, objective_limit=None, appendix2="literal", load_case=None):
     """Select the motion generator from sweep loci (section 7, Appendix 2, Fig. 4 blocks 1-4), vectorized.
 
     Parameters
@@ -307,6 +310,11 @@ def select(a0, a1, b0, b1, grashof="crank-rocker", mu_min=40, mu_max=140, points
         Drop candidates whose objective 26 exceeds it (needs ``points``).
     appendix2 : {"literal", "counterpart", "same-point", "none"}
         Reading of the Appendix 2 filter loop (module notes).
+    load_case : fourbar.LoadCase, optional
+        Needs ``points``. Re-check constraints 18, 21, 25 on each candidate's own design vector
+        (filter "elastic"): with the a- and b-loci read as one, a dyad may change role, and a pair
+        of dyads from different sweep points was never checked by the optimization, so the
+        paper's claim that the selected mechanism meets the elastic limits needs this check.
 
     Returns
     -------
@@ -321,6 +329,12 @@ def select(a0, a1, b0, b1, grashof="crank-rocker", mu_min=40, mu_max=140, points
     """
     loci, mu_min, mu_max, pts, limit = _inputs(a0, a1, b0, b1, grashof, mu_min, mu_max, points,
                                                 objective_limit, appendix2)
+    if load_case is not None:
+        from .elastic import LoadCase
+        if not isinstance(load_case, LoadCase):
+            raise ValueError(f"load_case must be a fourbar.LoadCase or None, got {type(load_case).__name__}")
+        if pts is None:
+            raise ValueError("load_case needs points: the constraints are evaluated at the prescribed poses")
     D = None if pts is None else displacement_matrices(pts)
     pairs = _Pairs(loci, read_as_one_locus, D)
     settings = dict(M=pairs.m, grashof=grashof, mu_min=mu_min, mu_max=mu_max, read_as_one_locus=bool(read_as_one_locus),
@@ -343,11 +357,19 @@ def select(a0, a1, b0, b1, grashof="crank-rocker", mu_min=40, mu_max=140, points
         obj = pairs.objective(i)
         return obj <= limit, lambda: obj - limit
 
+    def elastic_test(i):
+        from .objective import _constraint_margins
+        with np.errstate(all="ignore"):
+            worst = np.nan_to_num(_constraint_margins(pairs.X(i), D, pts[:, 1], load_case).min(axis=(-2, -1)),
+                                  nan=-np.inf)
+        return worst >= -ELASTIC_TOL, lambda: -worst
+
     tests = [("distinct", lambda i: (pairs.nondegenerate[i], lambda: -pairs.L[i].min(1) / pairs.P[i])),
              ("grashof", grashof_test),
              ("appendix2", lambda i: (_appendix2_keep(pairs.c[i], pairs.f[i], pairs.fixed, appendix2),
                                       lambda: pairs.P[i])),
-             ("transmission", transmission_test)] + ([("objective", objective_test)] if limit is not None else [])
+             ("transmission", transmission_test)] + ([("objective", objective_test)] if limit is not None else []) \
+        + ([("elastic", elastic_test)] if load_case is not None else [])
     for name, test in tests:
         keep, miss = test(idx)
         counts[name] = int(keep.sum())

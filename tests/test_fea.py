@@ -185,7 +185,8 @@ def test_revolute_matches_rigid_statics(seed, factor):
     dscale = float(cantilever_deflection(scale, L, E, I))
     assert d.crank_tip_deflection_magnitude / dscale == pytest.approx(delta / dscale, **tol)
     # sign: a positive R_at (R_a x a0a1 > 0) pushes the tip clockwise about a0
-    assert np.sign(d.crank_tip_deflection) == -np.sign(float(s.crank_transverse_load))
+    signed = float(cantilever_deflection(float(s.crank_transverse_load), L, E, I))
+    assert d.crank_tip_deflection / dscale == pytest.approx(signed / dscale, **tol)       # eq 22, sign included
     # determinate: the forces do not depend on the stiffnesses
     d2 = fea.deflect(**cfg, force=F, crank=(2e7, 1.0), follower=(1e7, 0.3), coupler_stiffness_factor=50)
     assert d2.follower_force == pytest.approx(float(s.follower_force), rel=1e-6)

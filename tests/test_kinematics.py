@@ -140,7 +140,7 @@ def test_unassemblable_angle_raises_naming_it():
 
 @pytest.mark.parametrize("lengths, name", [
     (CRANK_ROCKER, "crank-rocker"), (DOUBLE_CRANK, "double-crank"), (DOUBLE_ROCKER, "double-rocker"),
-    (FOLLOWER_SHORTEST, "double-rocker"), (NON_GRASHOF, "non-grashof"), (CHANGE_POINT, "change-point")])
+    (FOLLOWER_SHORTEST, "rocker-crank"), (NON_GRASHOF, "non-grashof"), (CHANGE_POINT, "change-point")])
 def test_grashof_type_hand_built(lengths, name):
     # crank ranges from the ground line: coupler shortest 29..71 deg, follower shortest 41..93 deg
     theta0 = 1.25 if lengths in (DOUBLE_ROCKER, FOLLOWER_SHORTEST) else 0.7
@@ -157,7 +157,7 @@ def test_grashof_type_hand_built(lengths, name):
 def test_grashof_codes_vectorized():
     table = np.array([CRANK_ROCKER, DOUBLE_CRANK, DOUBLE_ROCKER, NON_GRASHOF, CHANGE_POINT, FOLLOWER_SHORTEST])
     codes = grashof_type_codes(*table.T)
-    assert codes.tolist() == [0, 1, 2, 3, 4, 2] and GRASHOF_TYPES[4] == "change-point"
+    assert codes.tolist() == [0, 1, 2, 3, 4, 5] and GRASHOF_TYPES[4] == "change-point"
     follower = np.array([2.5, 1.0, 6.0])[:, None]  # broadcast (3, 1) with (2,)
     out = grashof_type_codes(1.0, 3.0, follower, np.array([3.0, 0.5]))
     assert out.shape == (3, 2)

@@ -319,3 +319,26 @@ def test_paper_sweep_selection_is_removed_by_transmission():
     assert lo == pytest.approx(np.degrees(np.arccos((cl ** 2 + fl ** 2 - (g - r) ** 2) / (2 * cl * fl))))
     assert near["mu_min"] == pytest.approx(lo) and near["miss"] == pytest.approx(40.0 - lo, abs=1e-6)
     assert "Nothing passed" in res.summary() and "'transmission'" in res.summary()
+
+
+def test_elastic_filter_rechecks_constraints_on_each_pair():
+    """With a load case, every selected pair satisfies eqs 18, 21, 25 on its own design vector
+    (checked with the public constraint_margins), and an impossible torque limit empties the
+    "elastic" filter and says so."""
+    import fourbar
+    from fourbar.examples import paper_example
+    ex = paper_example()
+    sw = fourbar.sweep(ex.points, ex.load_case, ex.sweep_values[::8], ex.initial_guess)
+    loci = sw.loci()
+    res = select(**loci, grashof=None, mu_min=1, mu_max=179, points=ex.points, load_case=ex.load_case,
+                 check_defects=False)
+    assert 0 < res.counts["elastic"] < res.counts["transmission"]      # the filter removes some, keeps some
+    assert res.mechanism is not None
+    X = np.concatenate([res.mechanism[k] for k in ("a0", "a1", "b0", "b1")])
+    m = fourbar.constraint_margins(X, fourbar.displacement_matrices(ex.points), ex.q, ex.load_case)
+    assert m.min() >= -1e-8
+    tiny = select(**loci, grashof=None, mu_min=1, mu_max=179, points=ex.points,
+                  load_case=ex.load_case.replace(tau_max=1e-3), check_defects=False)
+    assert tiny.mechanism is None and tiny.removed_by == "elastic" and tiny.near_misses
+    with pytest.raises(ValueError, match="load_case needs points"):
+        select(**loci, load_case=ex.load_case)
