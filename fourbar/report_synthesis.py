@@ -2,7 +2,10 @@
 package). Called by :func:`fourbar.report.reproduce`."""
 from __future__ import annotations
 
+import os
 import time
+from concurrent.futures import ProcessPoolExecutor
+from contextlib import nullcontext
 
 import numpy as np
 
@@ -110,9 +113,11 @@ def sections(ex, m, integrated_starts=None):
     # --- integrated synthesis (beyond the paper) ------------------------------------------------------
     t = time.perf_counter()
     n = integrated_starts or DEFAULT_INTEGRATED_STARTS
-    res = integrated.integrated_synthesis(ex.points, ex.load_case, grashof=ex.selection["grashof"],
-                                          mu_min=ex.selection["mu_min"], mu_max=ex.selection["mu_max"],
-                                          n_starts=n, seed=0)
+    workers = min(2, os.cpu_count() or 1)         # the starts are independent: use the cores there are
+    with ProcessPoolExecutor(max_workers=workers) if workers > 1 else nullcontext() as pool:
+        res = integrated.integrated_synthesis(ex.points, ex.load_case, grashof=ex.selection["grashof"],
+                                              mu_min=ex.selection["mu_min"], mu_max=ex.selection["mu_max"],
+                                              n_starts=n, seed=0, executor=pool)
     out["timings"]["integrated_s"] = time.perf_counter() - t
     paper_mech = {"a0": m["fourbar"].a0, "a1": m["fourbar"].a1, "b0": m["fourbar"].b0, "b1": m["fourbar"].b1}
     pe_paper = integrated.pose_error(paper_mech, ex.points, ex.load_case)
@@ -153,7 +158,8 @@ def sections(ex, m, integrated_starts=None):
                                                                          else pe.elastic_max_distance.tolist()),
             max_torque=float(chk["torque"].max()), max_deflection=float(chk["deflection"].max()),
             max_follower_compression=float(chk["follower_force"].max()), P_cr=float(chk["P_cr"]),
-            transmission_angle_range=[lo, hi], grashof_type=res.grashof_type)
+            transmission_angle_range=[lo, hi], grashof_type=res.grashof_type, n_starts=res.n_starts,
+            n_feasible=res.n_feasible, worker_processes=workers)
     else:
         brows.append(_row("integrated result", None, "none feasible", res.message))
     brows.append(_row("paper's mechanism: worst pose error, rigid / elastic (in)", None,
