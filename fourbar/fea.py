@@ -30,8 +30,10 @@ Singularity and precision: zero-length links and coincident nodes are refused by
 revolute model is a mechanism at a lock-up (a1, b1, b0 collinear) and is refused there (the
 welded paper model is not singular at a lock-up). Any other singular K (e.g. a missing support in
 :func:`solve`) is detected from the eigenvalues of the Jacobi-scaled free block, never returned
-as inf/NaN. The near-rigid coupler makes K ill-conditioned (``rcond`` ~ 1e-10 for the default
-factor 1e6): forces are accurate to about ``eps / rcond * |F|``.
+as inf/NaN. A finite but near-rigid coupler makes K ill-conditioned (``rcond`` ~ 1e-10 for the
+paper's factor 1e6): forces are then accurate to about ``eps / rcond * |F|``. The default, an
+exactly rigid coupler (``coupler_stiffness_factor=inf``), keeps the conditioning of the crank and
+follower (``rcond`` ~ 1e-4) and its forces match the statics to ~1e-12.
 """
 
 from __future__ import annotations
@@ -233,10 +235,10 @@ class Deflection:
     that the coupler nodes move by their nodal displacements; the O(rotation^2) stretch this
     implies is beyond the accuracy of the linear model. None when no points were given.
     ``K`` (unsupported), ``U``, ``dof_labels``; ``rcond``: reciprocal condition number of the
-    Jacobi-scaled supported K. The stiff coupler makes K ill-conditioned: forces (reactions,
-    follower force, drive moment) are accurate to about ``eps / rcond * |F|`` (~1e-7 |F| for the
-    default factor 1e6; a factor of 1e3 already makes the coupler rigid to 1e-3 and gains three
-    digits).
+    Jacobi-scaled supported K (of the reduced system for a rigid coupler). A finite stiff coupler
+    makes K ill-conditioned: forces (reactions, follower force, drive moment) are accurate to
+    about ``eps / rcond * |F|`` (~1e-7 |F| for the paper's factor 1e6; the default rigid coupler
+    avoids this). With a rigid coupler ``K`` holds the crank and follower elements only.
     """
 
     joint_model: str
@@ -260,12 +262,51 @@ class Deflection:
     rcond: np.ndarray
 
 
+def _solve_rigid_coupler(a1, q, b1, elements, labels, fixed, f, joint_model):
+    """``coupler_stiffness_factor=inf``: the coupler as an exactly rigid body (the limit the paper
+    approximates with a modulus 10^6 times the crank's). Its nodes a1, q, b1 follow the small
+    rigid motion ``(u_q, v_q, phi)`` of the coupler, ``u(x) = u_q + phi perp(x - q)``; the other
+    DOFs stay. Only the crank and follower elements carry stiffness, so K keeps the conditioning
+    of those two links. Returns ``(U, R, rcond, K)`` in the full DOFs."""
+    n = len(labels)
+    coupler_dofs = [3, 4, 6, 7, 8, 9, 10, 11] + ([15] if n == 16 else [5])
+    keep = [i for i in range(n) if i not in coupler_dofs]          # a0, (a1.phi_crank), b0
+    m = len(keep) + 3
+    batch = a1.shape[:-1]
+    T = np.zeros(batch + (n, m))
+    for col, i in enumerate(keep):
+        T[..., i, col] = 1.0
+    cu, cv, cp = m - 3, m - 2, m - 1                               # coupler u_q, v_q, phi
+    for base, x in ((3, a1), (6, q), (9, b1)):
+        r = x - q
+        T[..., base, cu], T[..., base, cp] = 1.0, -r[..., 1]
+        T[..., base + 1, cv], T[..., base + 1, cp] = 1.0, r[..., 0]
+        if base != 3:
+            T[..., base + 2, cp] = 1.0
+    T[..., 15 if n == 16 else 5, cp] = 1.0                          # the coupler's rotation at a1
+    K = assemble(n, [elements["crank"], elements["follower"]])
+    K = np.broadcast_to(K, batch + (n, n))
+    Kr = np.einsum("...ji,...jk,...kl->...il", T, K, T)
+    fr = np.einsum("...ji,...j->...i", T, f)
+    fixed_r = [keep.index(i) for i in np.flatnonzero(np.isin(np.arange(n), fixed)) if i in keep]
+    labels_r = [labels[i] for i in keep] + ["coupler.u", "coupler.v", "coupler.phi"]
+    Ur, _, rcond = solve(Kr, fr, fixed_r, labels_r, hint=f" [{joint_model} joint model, rigid coupler]")
+    U = np.einsum("...ij,...j->...i", T, Ur)
+    R = np.einsum("...ij,...j->...i", K, U) - f
+    R[..., [i for i in range(n) if i not in fixed]] = 0.0
+    return U, R, rcond, K
+
+
 def deflect(a0, a1, b0, b1, q, force, crank, follower, coupler_points=None,
-            joint_model="revolute", coupler_stiffness_factor=1e6):
+            joint_model="revolute", coupler_stiffness_factor=np.inf):
     """Deflections of the four-bar ``a0, a1, b1, b0`` under ``force`` at coupler node ``q``.
 
     ``crank``/``follower``: solid round sections (``.E`` and ``.diameter``, or ``(E, d)``).
     ``coupler_points``: optional (..., k, 2) points on the coupler (e.g. p, q, r) to be moved.
+    ``coupler_stiffness_factor``: the coupler's modulus over the crank's. The default ``inf``
+    makes the coupler exactly rigid (condensed to its three rigid-body DOFs), the limit the paper
+    approximates with 10^6 (pass ``1e6`` for its literal model): it avoids the ill-conditioning of
+    a stiff coupler, and the revolute model's forces then match the statics to ~1e-12.
     Raises ValueError on zero-length links, coincident nodes, a lock-up (a1, b1, b0 collinear,
     revolute model) or any other singular stiffness matrix.
     """
@@ -275,8 +316,10 @@ def deflect(a0, a1, b0, b1, q, force, crank, follower, coupler_points=None,
     except ValueError:
         raise ValueError("a0, a1, b0, b1, q and force must broadcast together; got shapes "
                          + ", ".join(f"{n} {v.shape}" for n, v in named.items())) from None
+    factor = float(coupler_stiffness_factor) if np.isscalar(coupler_stiffness_factor) else np.nan
+    rigid = factor == np.inf
     K, labels, fixed, elements = mechanism_stiffness(a0, a1, b0, b1, q, crank, follower,
-                                                      joint_model, coupler_stiffness_factor)
+                                                      joint_model, 1.0 if rigid else coupler_stiffness_factor)
     if joint_model == "revolute":
         locked = lockup_mask(a0, a1, b0, b1, LOCKUP_SIN)          # the one lock-up test (fourbar.statics)
         if np.any(locked):
@@ -286,7 +329,10 @@ def deflect(a0, a1, b0, b1, q, force, crank, follower, coupler_points=None,
     n = K.shape[-1]
     f = np.zeros(K.shape[:-1])
     f[..., 6:8] = force
-    U, R, rcond = solve(K, f, fixed, labels, hint=f" [{joint_model} joint model]")
+    if rigid:
+        U, R, rcond, K = _solve_rigid_coupler(a1, q, b1, elements, labels, fixed, f, joint_model)
+    else:
+        U, R, rcond = solve(K, f, fixed, labels, hint=f" [{joint_model} joint model]")
 
     nodes = {name: U[..., 3 * i:3 * i + 3] for i, name in enumerate(NODES)}
     nodes["a1_coupler"] = U[..., [3, 4, 15]] if n == 16 else nodes["a1"]
@@ -330,7 +376,7 @@ def deflect(a0, a1, b0, b1, q, force, crank, follower, coupler_points=None,
 
 
 def deflect_poses(a0, a1, b0, b1, q, force, crank, follower, coupler_points=None,
-                  joint_model="revolute", coupler_stiffness_factor=1e6):
+                  joint_model="revolute", coupler_stiffness_factor=np.inf):
     """:func:`deflect` for N poses at once: ``a1, b1, q`` (and optionally ``coupler_points``
     (N, k, 2)) per pose, shape (N, 2); ``a0, b0, force`` broadcast. Returns a list of N
     single-pose :class:`Deflection` (one vectorized solve; a singular pose is named by index)."""

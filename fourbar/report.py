@@ -90,7 +90,8 @@ def analyse_mechanism(ex, a0, a1, b0, b1, joint_models=("revolute", "paper")):
     out["deflections"] = {}
     for jm in joint_models:
         out["deflections"][jm] = fea.deflect(a0, asm.a1, b0, asm.b1, asm.points[:, 1], lc.force, lc.crank,
-                                             lc.follower, coupler_points=asm.points, joint_model=jm)
+                                             lc.follower, coupler_points=asm.points, joint_model=jm,
+                                             coupler_stiffness_factor=1e6 if jm == "paper" else np.inf)
     return out
 
 

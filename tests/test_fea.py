@@ -405,3 +405,36 @@ def test_against_pynite(jm, factor):
     L = np.linalg.norm(cfg["a1"] - cfg["a0"])
     theirs = np.array([a0.RxnFX["Combo 1"], a0.RxnFY["Combo 1"], a0.RxnMZ["Combo 1"] / L])
     assert d.reactions["a0"] * [1, 1, 1 / L] == pytest.approx(theirs, rel=1e-6, abs=1e-6 * fmax)
+
+
+@pytest.mark.parametrize("seed", range(30))
+def test_default_rigid_coupler_revolute_matches_statics_to_1e6_relative(seed):
+    """With the default, exactly rigid coupler the revolute model keeps the conditioning of the
+    crank and follower, so each quantity on its own (not only on the scale of |F|) matches the
+    rigid statics and eq 22 to 1e-6 relative (observed ~1e-12): follower force, drive moment and
+    crank-tip deflection (signed)."""
+    cfg = random_config(np.random.default_rng(100 + seed))
+    s = static_loads(**cfg, force=F)
+    d = fea.deflect(**cfg, force=F, crank=CRANK, follower=FOLLOWER)
+    E, A, I = fea.section_properties(CRANK)
+    L = np.linalg.norm(cfg["a1"] - cfg["a0"])
+    assert float(d.follower_force) == pytest.approx(float(s.follower_force), rel=1e-6)
+    assert float(d.drive_moment) == pytest.approx(float(s.torque), rel=1e-6)
+    delta = float(cantilever_deflection(float(s.crank_transverse_load), L, E, I))
+    assert float(d.crank_tip_deflection) == pytest.approx(delta, rel=1e-6)
+    assert d.rcond > 1e-8                 # no stiff coupler in K: well conditioned
+
+
+@pytest.mark.parametrize("joint_model", ["revolute", "paper"])
+def test_rigid_coupler_is_the_limit_of_a_stiff_one(joint_model):
+    """The displacements of a coupler 1e3, 1e4, 1e5 times stiffer than the crank approach those of
+    the rigid coupler, the gap shrinking about tenfold per decade (the coupler's own compliance)."""
+    cfg = random_config(np.random.default_rng(7))
+    rigid = fea.deflect(**cfg, force=F, crank=CRANK, follower=FOLLOWER, joint_model=joint_model)
+    gaps = []
+    for factor in (1e3, 1e4, 1e5):
+        d = fea.deflect(**cfg, force=F, crank=CRANK, follower=FOLLOWER, joint_model=joint_model,
+                        coupler_stiffness_factor=factor)
+        gaps.append(np.abs(d.U - rigid.U).max() / np.abs(rigid.U).max())
+    assert gaps[0] > 5 * gaps[1] > 25 * gaps[2] > 0
+    assert gaps[2] < 1e-4
