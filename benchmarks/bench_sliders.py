@@ -63,15 +63,18 @@ def bench_elastic(ex, mech, repeat):
                      "draw_ms": _median_ms([r["draw_s"] for r in rows]),
                      "render_ms": _median_ms([r["render_s"] for r in rows]),
                      "full_redraws": app.n_full_redraws - full0, "changes": len(values)}
-    # a change that forces a full redraw (the log utilisation axis grows): worst case
+    # an extreme change (a follower so thin it buckles: utilisation far above the limit); the axes
+    # have fixed ranges, so this too is an in-place update (full_redraws_extreme counts otherwise)
+    full_before = app.n_full_redraws
     rows = []
     for k in range(max(3, repeat // 3)):
         app.update(follower_diameter=0.05 if k % 2 == 0 else ex.load_case.follower.diameter)
         rows.append(app.timings["total_s"])
     worst = max(v["total_ms"] for v in out.values())
     return {"per_slider": out, "median_of_medians_ms": round(statistics.median(v["total_ms"] for v in out.values()), 3),
-            "worst_slider_ms": worst, "full_redraw_change_ms": _median_ms(rows), "target_ms": 50.0,
-            "meets_target": bool(worst < 50.0)}
+            "worst_slider_ms": worst, "extreme_change_ms": _median_ms(rows),
+            "full_redraws_extreme": app.n_full_redraws - full_before, "target_ms": 50.0,
+            "meets_target": bool(worst < 50.0 and _median_ms(rows) < 50.0)}
 
 
 def bench_resynthesis(ex, repeat):

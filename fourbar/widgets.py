@@ -33,6 +33,7 @@ __all__ = ["ToleranceApp", "elastic_tolerance_app", "resynthesis_app", "manufact
            "elastic_controls", "slider_step"]
 
 _UTIL_FLOOR = 1e-2       # bottom of the log utilisation axis
+_UTIL_TOP = 1e3          # top of it: bars beyond are clipped (the table and messages give the numbers)
 _OK = "#1a7f37"
 _BAD = "#b42318"
 
@@ -340,19 +341,21 @@ def elastic_tolerance_app(mechanism, points, load_case, joint_model="revolute", 
             for i, (k, lab, c) in enumerate(series)}
     ax_u.axhline(1.0, color="k", lw=1, ls="--")
     ax_u.set_yscale("log")
-    ax_u.set_ylim(_UTIL_FLOOR, 2.0)
+    ax_u.set_ylim(_UTIL_FLOOR, _UTIL_TOP)      # fixed: a slider step never rescales (no full redraw)
     ax_u.set_xticks(x)
     ax_u.set_xlabel("pose")
     ax_u.set_ylabel("utilisation = value / limit (log)")
     ax_u.legend(fontsize=8, loc="lower center", bbox_to_anchor=(0.5, 1.08), ncols=3, frameon=False)
     ebar = ax_e.bar(x, np.zeros(n), 0.6, color="C2")
+    ax_e.set_ylim(1e-7, 1e-3)                  # placeholder until the first result (see draw)
+    ax_e.set_yscale("log")                     # fixed decades around the first result
     ax_e.set_xticks(x)
     ax_e.set_xlabel("pose")
     ax_e.set_ylabel(f"coupler-point shift{u['length']}")
-    ax_e.ticklabel_format(axis="y", style="sci", scilimits=(-3, 3))
     t_u = ax_u.text(0.5, 1.02, "", transform=ax_u.transAxes, ha="center", va="bottom", fontsize=10)
     t_e = ax_e.text(0.5, 1.02, "", transform=ax_e.transAxes, ha="center", va="bottom", fontsize=10)
     animated = [p for bc in bars.values() for p in bc.patches] + list(ebar.patches) + [t_u, t_e]
+    fixed_e = []
 
     def compute(vals):
         return tol.elastic_tolerance(reached.mechanism, reached.points, _load_case_from(load_case, vals),
@@ -366,7 +369,6 @@ def elastic_tolerance_app(mechanism, points, load_case, joint_model="revolute", 
             for rect, h in zip(bc.patches, util):
                 rect.set_height(h)
             top = max(top, float(util.max()))
-        _sticky_ylim(ax_u, top, bottom=_UTIL_FLOOR)
         worst = 1.0 - min((v for v in r.min_margins.values() if np.isfinite(v)), default=np.nan)
         bad = not worst <= 1.0
         t_u.set_text(f"largest utilisation {_fmt(worst, '.3g')}" + ("  EXCEEDED" if bad else " (limit 1)"))
@@ -374,7 +376,10 @@ def elastic_tolerance_app(mechanism, points, load_case, joint_model="revolute", 
         e = np.nan_to_num(r.pose_error_max, nan=0.0)
         for rect, h in zip(ebar.patches, e):
             rect.set_height(h)
-        _sticky_ylim(ax_e, float(e.max()))
+        if not fixed_e:       # the first result sets the range once: 4 decades below, 3 above
+            ref = float(e.max()) if e.max() > 0 else 1e-3
+            ax_e.set_ylim(ref * 1e-4, ref * 1e3)
+            fixed_e.append(ref)
         t_e.set_text(f"elastic pose error: worst {_fmt(r.worst_pose_error, '.3g')}{u['length']}")
 
     def describe(vals, r):
