@@ -45,6 +45,8 @@ __all__ = ["PoseError", "IntegratedResult", "pose_error", "integrated_synthesis"
 
 #: A start is feasible when every margin is >= -FEASIBILITY_TOL.
 FEASIBILITY_TOL = 1e-8
+#: The transmission-angle constraints hold this far (deg) inside [mu_min, mu_max].
+MU_MARGIN = 1e-6
 _GRASHOF_NAMES = ("grashof: crank < coupler", "grashof: crank < follower", "grashof: crank < ground",
                   "grashof: crank + coupler <= follower + ground", "grashof: crank + follower <= coupler + ground",
                   "grashof: crank + ground <= coupler + follower")
@@ -235,10 +237,9 @@ def _extra(X, D, s_branch, s_order, mu_min, mu_max, margin, length):
     with np.errstate(all="ignore"):
         mu_lo = transmission_angle_from_diagonal(c, f, np.abs(g - r))
         mu_hi = transmission_angle_from_diagonal(c, f, g + r)
-    tr = np.radians(np.stack([mu_lo - mu_min, mu_max - mu_hi], -1))
-    B, t = D[:, :2, :2], D[:, :2, 2]
-    a1j = np.einsum("nij,...j->...ni", B, a1) + t           # (..., N, 2)
-    b1j = np.einsum("nij,...j->...ni", B, b1) + t
+    # MU_MARGIN inward, so the reported range lies inside [mu_min, mu_max], not 1e-11 outside it
+    tr = np.radians(np.stack([mu_lo - mu_min, mu_max - mu_hi], -1) - MU_MARGIN)
+    a1j, b1j = moved(D, a1[..., None, :]), moved(D, b1[..., None, :])     # (..., N, 2)
     u, v = b0[..., None, :] - a1j, b1j - a1j
     parts = [gr, tr, s_branch * _cross(u, v) / (_norm(u) * _norm(v)) - margin]
     if s_order is not None:
@@ -455,6 +456,16 @@ def _finish(prob, x, ok, n, n_feas, objs, msg, check):
         margins["order: step"], margins["order: total < one turn"] = e[8 + N:7 + 2 * N], e[7 + 2 * N]
     mech = {k: x[2 * i:2 * i + 2].copy() for i, k in enumerate(("a0", "a1", "b0", "b1"))}
     fb, gtype, trange, bdef, odef, failed = check
+    if not ok:        # name what the reported design violates (eqs 18, 21, 25 per pose, then the rest)
+        bad = []
+        for name, val in margins.items():
+            v = np.atleast_1d(np.asarray(val, float))
+            worst = np.where(np.isfinite(v), v, -np.inf)
+            if worst.min() < -FEASIBILITY_TOL:
+                where = f" at pose(s) {(np.flatnonzero(worst < -FEASIBILITY_TOL) + 1).tolist()}" if v.size == N else ""
+                bad.append(f"{name}{where} (worst margin {worst.min():.3g})")
+        if bad:
+            msg = f"{msg}; violated: " + "; ".join(bad)
     perr = None if fb is None else pose_error(fb, prob.pts, prob.lc)
     return IntegratedResult(mech, x, float(objective(x, prob.D)), margins, bool(ok and not failed), n, n_feas,
                             gtype, trange, bdef, odef, perr, msg, objs)

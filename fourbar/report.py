@@ -45,10 +45,14 @@ def _row(name, paper, package, reason, digits=4):
             return None
         if isinstance(v, str):
             return v
+        if isinstance(v, dict):
+            return {str(k): conv(x) for k, x in v.items()}
         a = np.asarray(v, dtype=float)
         return float(a) if a.ndim == 0 else a.tolist()
     diff = None
-    if paper is not None and package is not None and not isinstance(paper, str) and not isinstance(package, str):
+    if isinstance(paper, dict) or isinstance(package, dict):
+        diff = None
+    elif paper is not None and package is not None and not isinstance(paper, str) and not isinstance(package, str):
         diff = conv(np.asarray(package, float) - np.asarray(paper, float))
     elif isinstance(paper, str) and isinstance(package, str):
         diff = "same" if paper == package else "differs"
@@ -284,6 +288,8 @@ def _fmt(v, digits):
         return v
     if isinstance(v, list):
         return "[" + ", ".join(_fmt(x, digits) for x in v) + "]"
+    if isinstance(v, dict):
+        return ", ".join(f"{k} {_fmt(x, digits)}" for k, x in v.items())
     if isinstance(v, (int, float)):
         if v != 0 and (abs(v) >= 1e6 or abs(v) < 10**-digits):
             return f"{v:.3g}"

@@ -106,7 +106,7 @@ def sections(ex, m, integrated_starts=None):
         sel_rows.append(_row("selected mechanism", "a0 = (5.820, 3.571), ...", "none",
                              f"note 10: no candidate passes; the last ones were removed by '{sel.removed_by}'"))
         for i, nm in enumerate(sel.near_misses[:3]):
-            sel_rows.append(_row(f"near miss {i + 1}", None, _short(nm), f"best candidates before '{sel.removed_by}'"))
+            sel_rows.append(_row(f"near miss {i + 1}", None, _near_miss(nm), f"best candidates before '{sel.removed_by}'", 3))
     out["selection"] = sel_rows
     out["selection_summary"] = sel.summary()
 
@@ -171,9 +171,17 @@ def sections(ex, m, integrated_starts=None):
     return out
 
 
-def _short(nm):
-    if isinstance(nm, dict):
-        keep = {k: (np.round(np.asarray(v, float), 3).tolist() if isinstance(v, (np.ndarray, list, tuple, float, np.number))
-                    and not isinstance(v, str) else v) for k, v in nm.items() if not isinstance(v, dict)}
-        return str(keep)
-    return str(nm)
+def _near_miss(nm):
+    """A near miss of the selection as a JSON-ready dict (numbers stay numbers)."""
+    out = {}
+    for k, v in nm.items():
+        if isinstance(v, dict):
+            continue
+        if isinstance(v, (str, bool)):
+            out[k] = v
+        elif isinstance(v, (int, np.integer)):
+            out[k] = int(v)
+        else:
+            a = np.asarray(v, float)
+            out[k] = float(a) if a.ndim == 0 else a.tolist()
+    return out
