@@ -36,7 +36,7 @@ __all__ = ["COORDINATES", "FEASIBILITY_TOL", "SynthesisResult", "SweepResult", "
 COORDINATES = ("a0x", "a0y", "a1x", "a1y", "b0x", "b0y", "b1x", "b1y")
 #: A result is feasible when every constraint margin is >= -FEASIBILITY_TOL.
 #: A link shorter than this fraction of the pose size marks a design as degenerate (not a success).
-DEGENERATE_LINK = 1e-3
+DEGENERATE_LINK = 1e-2
 FEASIBILITY_TOL = 1e-8
 _METHODS = {m.lower(): m for m in ("SLSQP", "trust-constr", "COBYLA", "COBYQA", "L-BFGS-B", "BFGS",
                                    "TNC", "CG", "Nelder-Mead", "Powell")}
