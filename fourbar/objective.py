@@ -68,15 +68,7 @@ def _johnson_args(q, load_case):
 
 
 def _constraint_margins(X, D, q, load_case):
-    """Margins of constraints 18, 21, 25 at every pose: shape (..., N, 3), feasible where >= 0.
-
-    ``q`` (N, 2) is the load point in each pose. The margins are ``1 - (T/tau_max)^2``,
-    ``1 - R_b / P_cr`` (eq 21 as ``1 - R_b L_f^2 / (pi^2 E_f I_f)``; compression only: a follower
-    in tension gets >= 1) and ``1 - (delta/delta_max)^2`` with delta the crank-tip deflection of
-    eq 22. ``P_cr`` is Euler's load (eq 19); when the load case has a ``yield_strength``, poses
-    whose follower is shorter than Johnson's slenderness limit use Johnson's load instead (the
-    paper's section 9 suggests it; the two curves meet tangentially at the limit).
-    """
+    """:func:`constraint_margins` without input checks (lock-ups give non-finite values)."""
     xs, ds = _split(X, D)
     q = np.asarray(q, dtype=float)
     f = load_case.force
@@ -89,7 +81,7 @@ def _constraint_margins(X, D, q, load_case):
 
 
 def _constraint_jacobian(X, D, q, load_case):
-    """Exact Jacobian of :func:`constraint_margins` with respect to X: shape (..., N, 3, 8)."""
+    """:func:`constraint_jacobian` without input checks."""
     xs, ds = _split(X, D)
     q = np.asarray(q, dtype=float)
     f = load_case.force
