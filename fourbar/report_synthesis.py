@@ -12,7 +12,7 @@ import numpy as np
 from .elastic import cantilever_deflection, critical_load
 from .examples import PRINTED
 from .kinematics import FourBar
-from .statics import LockupError, static_loads
+from .statics import static_loads
 
 __all__ = ["sections", "DEFAULT_INTEGRATED_STARTS"]
 
@@ -52,7 +52,6 @@ def sections(ex, m, integrated_starts=None):
     ``synthesis``, ``selection``, ``beyond_paper``, plus ``loci``, updates to ``objective_26`` and
     ``mechanisms`` and timings (merged into the report by the caller)."""
     from . import integrated, selection, synthesis
-    from .poses import displacement_matrices
     out = {"timings": {}}
     objectives = {}
     mechanisms = {}

@@ -6,12 +6,12 @@
 * ``test_browser_tolerance_notebook`` does the same for ``notebooks/07_tolerance.ipynb``:
   its first slider is E of the elastic-tolerance app; after three ArrowRight presses the
   slider's readout must show a larger E and the app's text a proportionally larger P_cr and
-  proportionally smaller crank deflections and elastic shifts.  It is skipped
-  only while that notebook does not exist AND we are not under CI; with ``CI=true`` a
-  missing notebook (or a missing chromium) is a failure.
+  proportionally smaller crank deflections and elastic shifts.  Neither test ever skips:
+  a missing notebook or a missing chromium is a failure.
 
 Each test serves a temporary COPY of its notebook (Lab autosaves) and writes a screenshot
-under ``$FOURBAR_SCREENSHOT_DIR`` or a pytest temporary directory; the path is printed.
+under ``$FOURBAR_SCREENSHOT_DIR`` or a pytest temporary directory; the paths are listed in
+the pytest summary (``tests/conftest.py``).
 The machinery lives in ``tests/browser_support.py``.
 """
 
@@ -98,16 +98,23 @@ def _harness_notebook(path: Path) -> Path:
     return path
 
 
-def test_browser_harness_slider(jupyterlab, screenshot_path, tmp_path, record_property):
+def _drive(jupyterlab, notebook, screenshot_path, record_property, what):
+    """Serve ``notebook`` on loopback, run it in chromium, move its first slider; record the
+    screenshot path (listed in the pytest summary by conftest.py) and the time taken."""
     _require_chromium()
     t0 = time.monotonic()
-    source = _harness_notebook(tmp_path / "harness_slider.ipynb")
-    server, copy = jupyterlab(source)
+    server, copy = jupyterlab(notebook)
     run = bs.drive_first_slider(server, copy, screenshot_path, presses=3)
     elapsed = time.monotonic() - t0
     record_property("screenshot", str(screenshot_path))
     record_property("seconds", round(elapsed, 1))
-    print(f"[browser] harness test took {elapsed:.1f} s; steps: {run.timings}")
+    print(f"[browser] {what} test took {elapsed:.1f} s; steps: {run.timings}")
+    return run
+
+
+def test_browser_harness_slider(jupyterlab, screenshot_path, tmp_path, record_property):
+    run = _drive(jupyterlab, _harness_notebook(tmp_path / "harness_slider.ipynb"), screenshot_path,
+                 record_property, "harness")
 
     assert "harness value=3 squared=9" in run.before, run.before
     assert "harness value=" in run.after and "harness value=3 " not in run.after, run.after
@@ -118,18 +125,8 @@ def test_browser_harness_slider(jupyterlab, screenshot_path, tmp_path, record_pr
 
 
 def test_browser_tolerance_notebook(jupyterlab, screenshot_path, record_property):
-    if not TOLERANCE_NOTEBOOK.exists():
-        if bs.ci_enabled():
-            pytest.fail(f"{TOLERANCE_NOTEBOOK} is missing (CI is set, so this must run)", pytrace=False)
-        pytest.skip(f"{TOLERANCE_NOTEBOOK.relative_to(bs.REPO_ROOT)} not written yet (not under CI)")
-    _require_chromium()
-    t0 = time.monotonic()
-    server, copy = jupyterlab(TOLERANCE_NOTEBOOK)
-    run = bs.drive_first_slider(server, copy, screenshot_path, presses=3)
-    elapsed = time.monotonic() - t0
-    record_property("screenshot", str(screenshot_path))
-    record_property("seconds", round(elapsed, 1))
-    print(f"[browser] tolerance notebook test took {elapsed:.1f} s; steps: {run.timings}")
+    assert TOLERANCE_NOTEBOOK.exists(), f"{TOLERANCE_NOTEBOOK} is missing"
+    run = _drive(jupyterlab, TOLERANCE_NOTEBOOK, screenshot_path, record_property, "tolerance notebook")
 
     assert run.before != run.after
     # The first slider is E of the elastic-tolerance app (a FloatLogSlider, readout ".3g"; its

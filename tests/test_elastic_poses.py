@@ -4,7 +4,7 @@ import pytest
 from hypothesis import given, settings, strategies as st
 
 import fourbar
-from fourbar import elastic, poses
+from fourbar import poses
 
 
 def test_closed_forms():

@@ -163,7 +163,7 @@ def test_element_matrices_are_symmetric_and_rotation_orthogonal():
 
 def test_objective_gradient_chain_rule_equals_direct_derivative():
     """The generated gradient is written as 2 J^T g; it must equal differentiating eq 26's term."""
-    from fourbar.symbolic import motion
+    from fourbar.symbolic import motion as symbolic_motion
     from fourbar.symbolic.common import X
-    f, g = motion.objective_term(), motion.objective_term_gradient()
+    f, g = symbolic_motion.objective_term(), symbolic_motion.objective_term_gradient()
     assert all(sp.expand(sp.diff(f, x) - g[i]) == 0 for i, x in enumerate(X))
