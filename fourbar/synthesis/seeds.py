@@ -9,7 +9,8 @@ designs that already reach some of the poses exactly:
   them); for N = 4 dyads along the center-point curve; for N = 2, 3 the circle points of center
   points spread over the poses' box. Every ordered pair of two different dyads is a four-bar
   (crank dyad, follower dyad);
-- a **Latin hypercube** (``scipy.stats.qmc``) of pivots in a square box aligned with the
+- a **Latin hypercube** (McKay, Beckman and Conover 1979; :func:`latin_hypercube`, the same
+  numbers as ``scipy.stats.qmc.LatinHypercube``) of pivots in a square box aligned with the
   principal axes of the pose points, centred on their centroid, of half-width ``BOX_FACTOR``
   times the poses' largest half-extent along those axes, so that the starts rotate, move and
   scale with the problem.
@@ -26,7 +27,7 @@ from ..model.poses import displacement_matrices, validate_points
 from .burmester import center_point_curve, circle_point_for, exact_dyads
 import fourbar.synthesis.kernels as kernels
 
-__all__ = ["Seeds", "seed_designs", "pose_frame", "BOX_FACTOR", "DEGENERATE_LINK"]
+__all__ = ["Seeds", "seed_designs", "pose_frame", "latin_hypercube", "BOX_FACTOR", "DEGENERATE_LINK"]
 
 #: Half-width of the start box, in multiples of the poses' largest half-extent along a principal axis.
 BOX_FACTOR = 2.5
@@ -116,12 +117,27 @@ def _exact_dyads(pts, centre, axes, spread, size):
     return np.array(pairs).reshape(-1, 8)
 
 
+def latin_hypercube(n, d, rng):
+    """n points of a scrambled Latin hypercube in [0, 1)^d (McKay, Beckman and Conover 1979): each
+    of the d coordinates takes one point in each of the n strata ``[(k - 1) / n, k / n)``, at a
+    uniform random place in it, the strata in a random order per coordinate. The numbers are drawn
+    from a child of the generator ``rng`` (``rng.spawn(1)[0]``), so they are the very numbers of
+    ``scipy.stats.qmc.LatinHypercube(d, rng=rng).random(n)`` (strength 1, scrambled, not optimized;
+    tests/test_seeds.py compares them bitwise). Written here because importing ``scipy.stats``
+    takes about 0.7 s, a quarter of ``python -m fourbar reproduce``."""
+    rng = rng.spawn(1)[0]
+    jitter = rng.uniform(size=(n, d))
+    strata = np.tile(np.arange(1, n + 1), (d, 1))
+    for row in strata:
+        rng.shuffle(row)
+    return (strata.T - jitter) / n
+
+
 def _space_filling(n, seed, centre, axes, spread):
     if n <= 0:
         return np.empty((0, 8))
     half = BOX_FACTOR * spread.max()
-    from scipy.stats import qmc          # imported on first use: scipy.stats takes ~0.3 s to import
-    u = qmc.LatinHypercube(d=8, rng=np.random.default_rng(seed)).random(n) * 2.0 - 1.0     # (n, 8) in [-1, 1]
+    u = latin_hypercube(n, 8, np.random.default_rng(seed)) * 2.0 - 1.0     # (n, 8) in [-1, 1]
     local = u.reshape(n, 4, 2) * half
     return (centre + local @ axes.T).reshape(n, 8)
 
