@@ -102,3 +102,57 @@ def test_a_stack_is_evaluated_row_by_row(monkeypatch):
                 one = ip.program_values(X[k], prog, sb[k], None if s_order is None else s_order[k])
                 for a, b in zip(stack, one):
                     np.testing.assert_array_equal(a[k], b)
+
+
+class _Counting:
+    """Just what `_Stall` reads of a start: its trial count and its last values."""
+    def __init__(self):
+        self.n_trials, self._vkey, self._vval = 0, None, None
+
+
+@pytest.mark.parametrize("trials, stops_after", [(ip.LINE_SEARCH_TRIALS, ip.LINE_SEARCH_FAILURES),
+                                                 (ip.LINE_SEARCH_TRIALS - 1, None)])
+def test_stall_stops_after_line_searches_run_out_in_a_row(trials, stops_after):
+    start = _Counting()
+    stall = ip._Stall(start)
+    for it in range(1, 3 * ip.LINE_SEARCH_FAILURES + 1):
+        start.n_trials += trials
+        if stops_after is not None and it == stops_after:
+            with pytest.raises(StopIteration):
+                stall(np.zeros(8))
+            return
+        stall(np.zeros(8))
+    assert stops_after is None
+
+
+def test_stall_counts_only_consecutive_line_search_failures():
+    """A line search that succeeds in between starts the count again."""
+    start = _Counting()
+    stall = ip._Stall(start)
+    for k in range(4 * ip.LINE_SEARCH_FAILURES):
+        start.n_trials += ip.LINE_SEARCH_TRIALS if (k + 1) % ip.LINE_SEARCH_FAILURES else 2
+        stall(np.zeros(8))                      # never LINE_SEARCH_FAILURES failures in a row
+
+
+def test_line_search_rule_keeps_the_best_design(monkeypatch):
+    """The paper's example with and without the line-search stop: the same best design (the stop
+    cuts only starts that end elsewhere), found with fewer SLSQP iterations."""
+    ex = fourbar.examples.paper_example()
+    made, real_init = [], ip.Start.__init__
+
+    def init(self, task):
+        real_init(self, task)
+        made.append(self)
+    monkeypatch.setattr(ip.Start, "__init__", init)
+
+    def run():
+        made.clear()
+        res = fourbar.integrated_synthesis(ex.points, ex.load_case, displacements="affine", progress=False)
+        return res, sum(s.nit for s in made)
+    with_rule, nit_with = run()
+    monkeypatch.setattr(ip, "LINE_SEARCH_FAILURES", 10**9)
+    without, nit_without = run()
+    assert with_rule.success and without.success
+    assert with_rule.objective == pytest.approx(without.objective, rel=1e-9)
+    assert np.allclose(with_rule.x, without.x, rtol=0, atol=1e-7 * np.abs(without.x).max())
+    assert nit_with < nit_without

@@ -28,9 +28,11 @@ its answer do not depend on the length unit, the placement or the orientation of
 Without an executor the starts run in lock-step (:func:`fourbar.studies.integrated_lockstep.run_starts`):
 one vectorized evaluation of the program (`program_values`, elementwise over a stack; a single
 design is a stack of one) per SLSQP step for all the running starts, the same answers as one start
-after another (tests/test_integrated_lockstep.py). A start whose violation has stalled at >= 1 for 100
-iterations stops early (`_Stall`); on the paper's example this cuts the lock-step rounds by about
-3 (benchmarks/bench_integrated.py).
+after another (tests/test_integrated_lockstep.py). A stuck start stops early (`_Stall`): after
+three iterations in a row whose line search ran out of trials, or when its violation has stalled at
+>= 1 for 100 iterations. On the paper's example this cuts the lock-step rounds from 1,121 to 317
+and the SLSQP iterations from 3,647 to 2,555, with the same best design; so on every problem of
+benchmarks/problems (benchmarks/bench_integrated.py, tests/test_problems.py).
 """
 import warnings
 from dataclasses import dataclass, replace
@@ -55,6 +57,12 @@ _LOCKED = -1e6
 #: least STALL_VIOLATION for STALL_ITERATIONS iterations without a 1 % improvement (`_Stall`).
 STALL_ITERATIONS = 100
 STALL_VIOLATION = 1.0
+#: scipy's SLSQP line search tries at most this many points per iteration (the full step and ten
+#: reductions) and then takes the last one, whether or not the merit function went down.
+LINE_SEARCH_TRIALS = 11
+#: Early stop of a stuck start: SLSQP stops after this many iterations in a row whose line search
+#: ran out of trials (`_Stall`).
+LINE_SEARCH_FAILURES = 3
 
 
 @dataclass(frozen=True, eq=False)
@@ -236,20 +244,39 @@ def _finite(a):
 
 
 class _Stall:
-    """SLSQP callback: raises StopIteration (scipy then returns the current point) once the worst
-    violation at the iterates has not improved by 1 % for ``STALL_ITERATIONS`` iterations while it
-    is at least ``STALL_VIOLATION``. Such a start ends infeasible anyway: on the paper's example 3
-    of 64 starts sit at violations >= 2e4 (a lock-up, ``_LOCKED``) and run to maxiter = 300 with
-    about 10 evaluations per iteration, so in lock-step they set the number of rounds. Tuned on the
-    paper's example and the planted problems (benchmarks/problems/planted.json, every drive type):
-    their best results do not change; one paper start (objective 205, not the best 3.17) stalls for
-    156 iterations at a violation >= 1 and still ends feasible, so it is lost (39 -> 38 feasible)."""
+    """SLSQP callback: raises StopIteration (scipy then returns the current point) when a start is
+    stuck, by either of two rules:
+
+    - **line search**: the last ``LINE_SEARCH_FAILURES`` iterations each took ``LINE_SEARCH_TRIALS``
+      trial points, the most scipy's SLSQP tries: its merit function (objective plus weighted
+      violations) did not go down enough along the QP's direction after ten reductions of the
+      step, three times in a row, so SLSQP is taking tiny steps that do not descend. On the
+      paper's example one start (41) sits at a corner of the start box with a1 = b0 = b1 and
+      takes 11 trials per iteration for 80 iterations: 1,121 lock-step rounds, the last 420 for it
+      alone. With the rule: 317 rounds. 23 starts stop by it; 13 of them would have ended feasible,
+      at 205-242 (the best is 3.17, reached by 14 other starts, as before), and 8 of those stop at
+      an infeasible point, so 33 starts end feasible, not 41.
+      On every problem of benchmarks/problems, with each drive type, the best design is the same
+      (to rounding, for the exact ones: objective 26 below 1e-16).
+    - **violation**: the worst violation at the iterates has not improved by 1 % for
+      ``STALL_ITERATIONS`` iterations while it is at least ``STALL_VIOLATION``. Such a start ends
+      infeasible anyway (starts at violations >= 2e4, a lock-up, ``_LOCKED``, running to maxiter
+      = 300). One paper start (objective 205, not the best 3.17) stalled for 156 iterations at a
+      violation >= 1 and still ended feasible, so it was lost; with the line-search rule this rule
+      stops no start of the paper's example (1 without it).
+
+    Both depend on the start's own iterates only, so lock-step and one start after another agree."""
 
     def __init__(self, start):
         self.start, self.best, self.since = start, np.inf, 0
+        self.trials_at, self.failures = start.n_trials, 0
 
     def __call__(self, zk):
         s = self.start
+        trials, self.trials_at = s.n_trials - self.trials_at, s.n_trials
+        self.failures = self.failures + 1 if trials >= LINE_SEARCH_TRIALS else 0
+        if self.failures >= LINE_SEARCH_FAILURES:
+            raise StopIteration
         if not lockstep.same(zk, s._vkey):
             return                                   # not evaluated here (never so far): no verdict
         worst = -float(np.min(s._vval[1]))
@@ -290,7 +317,7 @@ class Start:
             self.s_branch, self.s_order = (-1.0 if first < 0 else 1.0), None
         else:
             self.s_branch, self.s_order = task.signs
-        self.x, self.ok, self.nit, self.n_solves = self.x0, False, 0, 0
+        self.x, self.ok, self.nit, self.n_solves, self.n_trials = self.x0, False, 0, 0, 0
         self.lockstep, self.on_done, self._vkey, self._dkey = False, None, None, None
         self._dxdz = task.length * task.rotation                 # x = c + L R z
 
@@ -308,6 +335,8 @@ class Start:
             return
         if part == DERIVATIVES and not lockstep.same(z, self._vkey):
             part = BOTH
+        elif part == VALUES:
+            self.n_trials += 1
         t = self.task
         x = t.to_x(z)
         row = (yield x, part) if self.lockstep else program_values(x, t, self.s_branch, self.s_order, part)
