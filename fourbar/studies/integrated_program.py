@@ -321,9 +321,10 @@ class Start:
         self.lockstep, self.on_done, self._vkey, self._dkey = False, None, None, None
         self._dxdz = task.length * task.rotation                 # x = c + L R z
 
-    def margins(self, x, s_order=False):
-        """`selection_margins` at ``x`` with this start's signs (or the order sign ``s_order``)."""
-        return selection_margins(x, self.task, self.s_branch, self.s_order if s_order is False else s_order)
+    def margins(self, x, s_order=False, part=None):
+        """`selection_margins` at ``x`` with this start's signs (or the order sign ``s_order``);
+        ``part`` as there (VALUES: the margins without their Jacobians)."""
+        return selection_margins(x, self.task, self.s_branch, self.s_order if s_order is False else s_order, part)
 
     def _asked(self, z, part):
         """Caches (objective, margins) (``part`` VALUES) or (gradient, Jacobian) (DERIVATIVES) in the
@@ -394,7 +395,7 @@ class Start:
         if not (self.ok and self.task.order and self.s_order is None):
             return False
         worst = {s: np.concatenate([m.order_step[0], m.order_total[0]]).min()
-                 for s, m in ((s, self.margins(self.x, s)) for s in (1.0, -1.0))}
+                 for s, m in ((s, self.margins(self.x, s, VALUES)) for s in (1.0, -1.0))}
         self.s_order = max(worst, key=worst.get)
         self._vkey = self._dkey = None     # with the order sign, a rocking input's margins grow too
         return bool(np.min((yield from self._values(self.task.to_z(self.x)))[1]) < -FEASIBILITY_TOL)
