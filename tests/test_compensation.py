@@ -210,6 +210,34 @@ def test_integrated_synthesis_compensated():
     assert comp.objective == pytest.approx(float(ck.compensated_objective(X, D, POINTS[:, 1], LC)))
 
 
+class _OneAfterAnother:
+    map = staticmethod(map)
+
+
+@pytest.mark.parametrize("executor", [None, _OneAfterAnother()], ids=["lockstep", "one-after-another"])
+def test_integrated_compensated_warns_of_nothing(executor):
+    """Eight starts, some stopped where the compensated objective is undefined (a design that locks
+    up under the load): no RuntimeWarning reaches the user, and no start's objective is NaN."""
+    import warnings
+    from fourbar.studies import integrated_program as ip
+    runs, real = [], ip.Start.run
+
+    def run(self):
+        out = real(self)
+        runs.append(out)
+        return out
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        ip.Start.run = run
+        try:
+            res = integrated_synthesis(POINTS, LC, n_starts=8, progress=False, compensate_deflection=True,
+                                       executor=executor)
+        finally:
+            ip.Start.run = real
+    assert res.success
+    assert runs and not any(np.isnan(r.objective) for r in runs)
+
+
 def test_a_compensated_miss_is_stated_loaded():
     """A tolerance below what the compensated design reaches loaded: not reached, and the message
     gives the loaded number."""

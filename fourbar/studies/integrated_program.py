@@ -414,12 +414,18 @@ class Start:
         self.ok = False
 
     def run(self):
-        """The start's `Run` (after its solves)."""
-        return Run(self.x, float(_objective(self.x, self.task, 0)), self.ok, self.s_branch, self.s_order)
+        """The start's `Run` (after its solves); objective 26 inf where it cannot be evaluated (a
+        stopped start's design may lock up under the load: no NaN, no warning)."""
+        with np.errstate(all="ignore"):
+            f = float(_objective(self.x, self.task, 0))
+        return Run(self.x, f if np.isfinite(f) else float("inf"), self.ok, self.s_branch, self.s_order)
 
     def solve(self):
-        """The start's `Run`, its solves one after another, evaluated directly."""
-        return _now(self.steps())
+        """The start's `Run`, its solves one after another, evaluated directly (as in lock-step,
+        without the warnings of designs where the program is undefined: those are handled)."""
+        with warnings.catch_warnings(), np.errstate(all="ignore"):
+            warnings.simplefilter("ignore", RuntimeWarning)
+            return _now(self.steps())
 
 
 def run_start(task):
