@@ -1,7 +1,7 @@
 """Benchmark: the integrated synthesis's 64 starts on the paper's example, lock-step vs one after
 another, against the package's own 81-solve paper sweep in the same run; and the reproduce command.
 
-Run:  .venv/bin/python benchmarks/bench_integrated.py [--repeat 3] [--profile] [--no-command]
+Run:  .venv/bin/python benchmarks/bench_integrated.py [--repeat 5] [--profile] [--no-command]
 
 Prints one JSON object:
 - ``integrated_lockstep_s``: ``integrated_synthesis(ex.points, ex.load_case, displacements="affine")``
@@ -12,6 +12,9 @@ Prints one JSON object:
   displacements="affine")`` (81 solves in lock-step), best of ``--repeat`` runs; ``sweep_cpu_s``;
 - ``ratio_integrated_over_sweep`` (issue 9's target: at most ``target_ratio`` 3, ``meets_target``),
   ``ratio_integrated_over_sweep_cpu``, ``ratio_sequential_to_sweep``, ``speedup_lockstep``;
+  ``ratio_pairs_cpu``: the CPU-time ratio of each sweep and the integrated run just after it,
+  sorted (the runs are interleaved: on a shared machine whose speed drifts by tens of percent
+  within a minute, a pair sees one state of it);
 - ``lockstep_equals_sequential``: the same design to the bit, the same message;
 - SLSQP iterations of the starts and of the sweep, the number of SLSQP calls of the starts;
 - without ``--no-command``: ``reproduce_s``, the wall time of ``python -m fourbar reproduce`` in a
@@ -135,15 +138,20 @@ def time_split():
 
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--repeat", type=int, default=3, help="runs of the lock-step integrated and the sweep (best kept)")
+    ap.add_argument("--repeat", type=int, default=5,
+                    help="interleaved runs of the sweep and the lock-step integrated synthesis (best kept)")
     ap.add_argument("--profile", action="store_true", help="profile one run (cProfile)")
     ap.add_argument("--no-command", action="store_true", help="skip timing python -m fourbar reproduce")
     args = ap.parse_args(argv)
 
     paper_sweep()                                         # warm-up: imports, caches
-    sweeps = [paper_sweep() for _ in range(max(1, args.repeat))]
+    integrated()
+    sweeps, locks = [], []
+    for _ in range(max(1, args.repeat)):        # interleaved: each pair sees the machine in one state
+        sweeps.append(paper_sweep())
+        locks.append(integrated())
+    pairs = sorted(lk[1] / sw_[1] for lk, sw_ in zip(locks, sweeps))
     sweep_s, sweep_cpu, sw = min(sweeps, key=lambda r: r[0])[0], min(r[1] for r in sweeps), sweeps[0][2]
-    locks = [integrated() for _ in range(max(1, args.repeat))]
     lock_s, lock_cpu, lock = min(locks, key=lambda r: r[0])[0], min(r[1] for r in locks), locks[0][2]
     seq_s, _, seq = integrated(OneAfterAnother())
     nit, n_solves = start_iterations()
@@ -152,7 +160,8 @@ def main(argv=None):
            "integrated_sequential_s": round(seq_s, 3), "sweep_s": round(sweep_s, 3), "sweep_cpu_s": round(sweep_cpu, 3),
            "sweep_n_solves": int(sw.values.size),
            "ratio_integrated_over_sweep": round(lock_s / sweep_s, 2),
-           "ratio_integrated_over_sweep_cpu": round(lock_cpu / sweep_cpu, 2), "target_ratio": TARGET_RATIO,
+           "ratio_integrated_over_sweep_cpu": round(lock_cpu / sweep_cpu, 2),
+           "ratio_pairs_cpu": [round(r, 2) for r in pairs], "target_ratio": TARGET_RATIO,
            "meets_target": bool(lock_s / sweep_s <= TARGET_RATIO),
            "ratio_sequential_to_sweep": round(seq_s / sweep_s, 2),
            "speedup_lockstep": round(seq_s / lock_s, 2),
