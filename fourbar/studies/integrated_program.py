@@ -11,11 +11,10 @@ generated code (:mod:`fourbar._generated.kinematic_constraints`, derived in
 - transmission angle, for a crank over its whole turn: in cos mu with the crank collinear with the
   ground, ``d = |g - r|`` and ``g + r``; for a rocking input over the motion used: at every
   pose's configuration (:func:`fourbar._generated.kinematic_constraints.pose_transmission_margins`,
-  and re-checked between the poses afterwards); with the limits
-  moved ``MU_MARGIN`` deg inward (so the reported range lies inside [mu_min, mu_max]); unlike an
-  angle (arccos, clipped) it keeps its gradient where a dead centre cannot close, so more starts
-  reach feasibility (paper's example: 32 of 64, against 29 with the clipped angle), while a few
-  infeasible ones run on to ``maxiter``;
+  and re-checked between the poses afterwards); with the limits moved ``MU_MARGIN`` deg inward
+  (so the reported range lies inside [mu_min, mu_max]); unlike an angle (arccos, clipped) it
+  keeps its gradient where a dead centre cannot close, so more starts reach feasibility (when
+  this was chosen, on the paper's example: 32 of 64, against 29 with the clipped angle);
 - branch: ``s * sine >= margin`` at every pose, s the branch of the start's first pose;
 - order (once a direction s is chosen): ``s * sine > 0`` of every step and
   ``2 pi - s * (sum of the step angles) > 0``.
