@@ -30,8 +30,9 @@ design is a stack of one) per SLSQP step for all the running starts, the same an
 after another (tests/test_integrated_lockstep.py). A stuck start stops early (`_Stall`): after
 three iterations in a row whose line search ran out of trials, or when its violation has stalled at
 >= 1 for 100 iterations. On the paper's example this cuts the lock-step rounds from 1,121 to 317
-and the SLSQP iterations from 3,647 to 2,555, with the same best design; so on every problem of
-benchmarks/problems (benchmarks/bench_integrated.py, tests/test_problems.py).
+and the SLSQP iterations from 3,647 to 2,555, with the same best design (benchmarks/bench_integrated.py,
+tests/test_integrated_lockstep.py); so on every problem of benchmarks/problems with each drive type
+and 64 starts, run with and without the rule.
 """
 import warnings
 from dataclasses import dataclass, replace
