@@ -79,6 +79,25 @@ def test_rigid_synthesis_recovers_a_known_crank_rocker():
     assert set(res.margins) >= {"branch", "order: step", "transmission: mu >= mu_min"}
 
 
+def test_the_polish_runs_on_near_exact_problems_only(monkeypatch):
+    """The last SLSQP run (ftol 0) follows on an exact problem, where it takes eq 26 below 1e-20,
+    and not on the paper's example (eq 26 / L^4 = 0.19, ftol 1e-12: nothing left to gain)."""
+    from fourbar.studies import integrated as integrated_module
+    calls, real = [], integrated_module.run_start
+
+    def counted(task):
+        calls.append(task)
+        return real(task)
+    monkeypatch.setattr(integrated_module, "run_start", counted)
+    _, pts = sampled(THETAS)
+    exact = integrated_synthesis(pts, None, n_starts=12, seed=1, progress=False)
+    assert len(calls) == 1 and calls[0].options["ftol"] == 0.0 and exact.objective < 1e-20
+    calls.clear()
+    ex = paper_example()
+    inexact = integrated_synthesis(ex.points, ex.load_case, n_starts=8, displacements="affine", progress=False)
+    assert inexact.success and calls == []
+
+
 def test_poses_met_clockwise_and_on_the_other_branch():
     """The crank may turn either way, and either assembly branch may be the right one."""
     mech, pts = sampled(THETAS[::-1], branch=-1)

@@ -59,6 +59,13 @@ def _grashof_names(grashof):
 
 #: Drive types of :func:`integrated_synthesis` (None: any type).
 DRIVE_TYPES = ("crank-rocker", "double-crank", "rocker", None)
+#: The chosen start is polished by a last SLSQP run with ``ftol=0`` when ``ftol`` (absolute, on
+#: objective 26 / L^4) is more than this fraction of its objective: an exact or near-exact problem,
+#: where the first stop leaves the design far from what the arithmetic allows (planted problems:
+#: objective 26 from ~1e-20 to ~1e-21 length^4, pose error ~1e-13). Above it (at most 1e-8 relative
+#: left to gain) the polish did not help on any problem of benchmarks/problems or the paper's
+#: example: rejected (ending higher, by 1e-10 to 2e10 relative) or 1e-12 lower, for 0.05-0.25 s.
+POLISH_RELATIVE = 1e-8
 #: Default SLSQP bounds: this many times the poses' largest half-extent along a principal axis
 #: (a square box in the principal axes, around the centroid).
 BOUND_FACTOR = 5.0
@@ -173,7 +180,8 @@ def integrated_synthesis(points, load_case, grashof="crank-rocker", mu_min=40.0,
     -------
     IntegratedResult
         The feasible start with the smallest eq 26 that passes the independent FourBar check
-        (polished by a last SLSQP run with ``ftol=0``), with its pose error. ``success``: the
+        (on a near-exact problem polished by a last SLSQP run with ``ftol=0``,
+        :data:`POLISH_RELATIVE`), with its pose error. ``success``: the
         constraints hold and the check passes; ``reached``: the poses are reached within
         ``pose_tolerance``; a miss is stated in the message with its number.
     """
@@ -233,7 +241,7 @@ def integrated_synthesis(points, load_case, grashof="crank-rocker", mu_min=40.0,
     elif feasible and rejected:
         msg += f"; the {rejected} best failed the FourBar check (e.g. an order defect of the best-fit crank angles)"
     ok = runs[k].feasible
-    if ok and not check.failed:          # polish: SLSQP's ftol is absolute
+    if ok and not check.failed and opts["ftol"] > POLISH_RELATIVE * runs[k].objective / length ** 4:
         polished = run_start(polish_task(tasks[k], runs[k]))
         check_p = _verify(prob, polished.x, grashof) if polished.feasible and polished.objective <= runs[k].objective \
             else None
