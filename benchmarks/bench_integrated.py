@@ -83,7 +83,7 @@ def command_seconds(args, repeat=3):
 
 
 def start_iterations():
-    """(SLSQP iterations, SLSQP calls) of the 64 starts (lock-step; polish run included)."""
+    """(SLSQP iterations, SLSQP calls) of the 64 starts (lock-step; and of the polish run, where there is one)."""
     from fourbar.studies.integrated_program import Start
     made, orig_init = [], Start.__init__
 

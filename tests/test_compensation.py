@@ -296,3 +296,18 @@ def test_outside_the_small_deflection_range_is_no_success(designs):
     assert compensation.deflection_range_note(stiff.x, stiff.D, POINTS[:, 1], LC) == "" and stiff.success
     integ = integrated_synthesis(POINTS, lc, n_starts=2, progress=False, compensate_deflection=True)
     assert not integ.success and "outside its range" in integ.message
+
+
+def test_a_load_that_locks_every_start_is_reported_not_nan():
+    """The paper's load x 1000, compensated: no start's objective can be evaluated (every design
+    locks up or leaves the linear deflection model); the result says so, with inf and no warning."""
+    import dataclasses
+    import warnings
+    ex = fourbar.examples.paper_example()
+    lc = dataclasses.replace(ex.load_case, force=1000.0 * ex.load_case.force)
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        res = integrated_synthesis(ex.points, lc, n_starts=8, progress=False, displacements="affine",
+                                   compensate_deflection=True)
+    assert not res.success and res.objective == np.inf
+    assert "smallest violation" in res.message and "cannot be evaluated" in res.message

@@ -296,3 +296,24 @@ def test_program_jacobian_vs_central_differences():
         fd = np.stack([(start._eval(x + h * e)[2] - start._eval(x - h * e)[2]) / (2 * h) for e in np.eye(8)], -1)
         tol = np.maximum(1.0, np.abs(c))[:, None] * (100 * h**2 / 6 + 4 * np.finfo(float).eps / h)
         assert np.all(np.abs(J - fd) <= tol), np.abs(J - fd).max()
+
+
+def test_thread_executor_leaves_the_warning_filters_as_they_were():
+    """Starts in worker threads: no process-wide warnings filter is left behind (catch_warnings is
+    not thread-safe; the starts use errstate there), and the answer is the serial one."""
+    import warnings
+    from concurrent.futures import ThreadPoolExecutor
+    ex = paper_example()
+    before = list(warnings.filters)
+    serial = integrated_synthesis(ex.points, ex.load_case, n_starts=8, progress=False, displacements="affine")
+    for _ in range(3):
+        with warnings.catch_warnings(record=True) as seen:
+            warnings.simplefilter("always")
+            inside = list(warnings.filters)
+            with ThreadPoolExecutor(4) as pool:
+                res = integrated_synthesis(ex.points, ex.load_case, n_starts=8, progress=False,
+                                           displacements="affine", executor=pool)
+            assert list(warnings.filters) == inside
+        assert not [w for w in seen if issubclass(w.category, RuntimeWarning)]
+        assert np.array_equal(res.x, serial.x)
+    assert list(warnings.filters) == before

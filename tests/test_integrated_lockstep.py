@@ -9,6 +9,7 @@ very same SLSQP path: the designs are compared with array_equal, not a tolerance
 import json
 from dataclasses import replace
 from pathlib import Path
+from types import SimpleNamespace
 
 import numpy as np
 import pytest
@@ -105,9 +106,11 @@ def test_a_stack_is_evaluated_row_by_row(monkeypatch):
 
 
 class _Counting:
-    """Just what `_Stall` reads of a start: its trial count and its last values."""
-    def __init__(self):
+    """Just what `_Stall` reads of a start: its trial count, its last values, whether its task
+    has the line-search stop."""
+    def __init__(self, line_search_stop=True):
         self.n_trials, self._vkey, self._vval = 0, None, None
+        self.task = SimpleNamespace(line_search_stop=line_search_stop)
 
 
 @pytest.mark.parametrize("trials, stops_after", [(ip.LINE_SEARCH_TRIALS, ip.LINE_SEARCH_FAILURES),
@@ -123,6 +126,17 @@ def test_stall_stops_after_line_searches_run_out_in_a_row(trials, stops_after):
             return
         stall(np.zeros(8))
     assert stops_after is None
+
+
+def test_no_line_search_stop_for_the_polish():
+    """The polish run (ftol 0) goes on through failed line searches: its task turns the rule off."""
+    start = _Counting(line_search_stop=False)
+    stall = ip._Stall(start)
+    for _ in range(3 * ip.LINE_SEARCH_FAILURES):
+        start.n_trials += ip.LINE_SEARCH_TRIALS
+        stall(np.zeros(8))
+    task = ip.polish_task(ip.Task(*[None] * 10, options={"ftol": 1e-12}), ip.Run(np.zeros(8), 1.0, True, 1.0, None))
+    assert task.line_search_stop is False and task.options["ftol"] == 0.0
 
 
 def test_stall_counts_only_consecutive_line_search_failures():
@@ -156,3 +170,36 @@ def test_line_search_rule_keeps_the_best_design(monkeypatch):
     assert with_rule.objective == pytest.approx(without.objective, rel=1e-9)
     assert np.allclose(with_rule.x, without.x, rtol=0, atol=1e-7 * np.abs(without.x).max())
     assert nit_with < nit_without
+
+
+def test_a_stopped_start_answers_its_last_accepted_point(monkeypatch):
+    """A start stopped by `_Stall` reports the last point SLSQP accepted (where it last asked for
+    derivatives), not the untried trial point scipy hands back on a callback's stop (lock-step
+    gives the same answers: the tests above)."""
+    ex = fourbar.examples.paper_example()
+    tasks = _tasks(monkeypatch, ex.points, ex.load_case, n_starts=16, seed=0, displacements="affine")
+    starts = [ip.Start(t) for t in tasks]
+    accepted = {id(s): [] for s in starts}
+    stops = set()
+    real_derivatives, real_call = ip.Start._derivatives, ip._Stall.__call__
+
+    def derivatives(self, z):
+        accepted[id(self)].append(self.task.to_x(np.array(z)))
+        return (yield from real_derivatives(self, z))
+
+    def call(self, zk):
+        try:
+            return real_call(self, zk)
+        except StopIteration:
+            stops.add(id(self.start))
+            raise
+    monkeypatch.setattr(ip.Start, "_derivatives", derivatives)
+    monkeypatch.setattr(ip._Stall, "__call__", call)
+    runs = [s.solve() for s in starts]
+    checked = 0
+    for s, run in zip(starts, runs):
+        if id(s) in stops and s.n_solves == 1:          # one solve, and it was stopped
+            checked += 1
+            np.testing.assert_array_equal(run.x, accepted[id(s)][-1])
+            assert np.isfinite(run.objective)
+    assert checked >= 1

@@ -22,9 +22,9 @@ def test_latin_hypercube_is_scipys(n, d, seed):
 @settings(max_examples=60, deadline=None)
 def test_one_point_per_stratum_in_every_coordinate(n, d, seed):
     u = latin_hypercube(n, d, np.random.default_rng(seed))
-    assert np.all((u >= 0.0) & (u < 1.0))
-    for column in u.T:                           # stratum k holds exactly one point
-        assert np.array_equal(np.sort(np.floor(column * n).astype(int)), np.arange(n))
+    assert np.all((u > 0.0) & (u <= 1.0))
+    for column in u.T:                           # stratum k, ((k - 1) / n, k / n], holds exactly one point
+        assert np.array_equal(np.sort(np.ceil(column * n).astype(int)), np.arange(1, n + 1))
 
 
 def test_the_generator_continues():

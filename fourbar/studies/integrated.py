@@ -41,7 +41,8 @@ from ..synthesis.compensation import deflection_range_note
 from ..synthesis.compensation_kernels import program_objective
 from ..synthesis.program import DEFAULT_POSE_TOLERANCE, _compensate
 from .integrated_program import (FEASIBILITY_TOL, MU_MARGIN, Start, Task, _collinear_passed,  # noqa: F401
-                                 polish_task, run_start)
+                                 polish_task, program_values, run_start)
+from ..synthesis.lockstep import VALUES
 from .integrated_lockstep import run_starts
 from ..model.reach import PoseError, pose_error  # noqa: F401  (fourbar.integrated.pose_error)
 from .integrated_result import DRIVES, IntegratedResult, loaded_pose_errors
@@ -64,7 +65,8 @@ DRIVE_TYPES = ("crank-rocker", "double-crank", "rocker", None)
 #: where the first stop leaves the design far from what the arithmetic allows (planted problems:
 #: objective 26 from ~1e-20 to ~1e-21 length^4, pose error ~1e-13). Above it (at most 1e-8 relative
 #: left to gain) the polish did not help on any problem of benchmarks/problems or the paper's
-#: example: rejected (ending higher, by 1e-10 to 2e10 relative) or 1e-12 lower, for 0.05-0.25 s.
+#: example: it was rejected (ending higher: 1e-10 relative on the paper, and on the surgical
+#: problem 2e10 times the objective, at another point) or 1e-12 lower, for 0.05-0.25 s.
 POLISH_RELATIVE = 1e-8
 #: Default SLSQP bounds: this many times the poses' largest half-extent along a principal axis
 #: (a square box in the principal axes, around the centroid).
@@ -220,9 +222,9 @@ def integrated_synthesis(points, load_case, grashof="crank-rocker", mu_min=40.0,
     runs = _run_all(tasks, executor, progress, f"integrated synthesis ({program})")
     feasible = sorted((k for k, r in enumerate(runs) if r.feasible), key=lambda k: runs[k].objective)
     objs = np.array([runs[k].objective for k in feasible])
-    fallback = [int(np.argmin([r.objective if np.isfinite(r.objective) else np.inf for r in runs]))]
+    fallback, by = _fallback(runs, tasks)
     msg = (f"{len(feasible)} of {len(runs)} starts feasible ({n_exact} seeded from exact dyads)" if feasible else
-           f"no feasible start among {len(runs)}; reporting the start with the smallest objective")
+           f"no feasible start among {len(runs)}; reporting the start with {by}")
 
     def checked(k):
         prob = Start(replace(tasks[k], signs=(runs[k].branch, runs[k].order)))
@@ -248,6 +250,20 @@ def integrated_synthesis(points, load_case, grashof="crank-rocker", mu_min=40.0,
         if check_p is not None and not check_p.failed:
             x, check = polished.x, check_p
     return _finish(prob, x, ok, len(runs), len(feasible), objs, msg, check, tol, d_note)
+
+
+def _fallback(runs, tasks):
+    """With no feasible start: the start with the smallest objective 26, or where no start's can be
+    evaluated (every design locks up under the load), the one with the smallest worst violation."""
+    objs = [r.objective if np.isfinite(r.objective) else np.inf for r in runs]
+    if np.isfinite(min(objs)):
+        return [int(np.argmin(objs))], "the smallest objective"
+    worst = []
+    for r, t in zip(runs, tasks):
+        with np.errstate(all="ignore"):
+            c = program_values(r.x, t, r.branch, r.order, VALUES)[1]
+        worst.append(-float(np.min(c)) if np.all(np.isfinite(c)) else np.inf)
+    return [int(np.argmin(worst))], "the smallest violation (no start's objective can be evaluated)"
 
 
 @dataclass(frozen=True, eq=False)
@@ -376,8 +392,13 @@ def _finish(prob, x, ok, n, n_feas, objs, msg, check, pose_tolerance, displaceme
     if not reached:
         msg += (f"; the poses are missed: worst pose error {worst:.4g}, rotation {rot:.3g} deg, above the pose "
                 f"tolerance {tol:.3g}")
-    fun = float(program_objective(x, t.D, prob.q, t.load_case, t.compensate)[0])
-    note = deflection_range_note(x, t.D, prob.q, t.load_case) if t.compensate and np.all(np.isfinite(x)) else ""
+    with np.errstate(all="ignore"):
+        fun = float(program_objective(x, t.D, prob.q, t.load_case, t.compensate)[0])
+        note = deflection_range_note(x, t.D, prob.q, t.load_case) if t.compensate and np.all(np.isfinite(x)) else ""
+    if not np.isfinite(fun):
+        fun = float("inf")
+        msg += (f"; the {'deflection-compensated ' if t.compensate else ''}objective 26 cannot be evaluated at this "
+                "design (inf): the load locks it up or deflects it beyond the linear model")
     if note:
         msg += f"; {note}"
     return IntegratedResult(mech, x, fun, margins, bool(ok and not check.failed and not note), n,

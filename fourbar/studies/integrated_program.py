@@ -29,11 +29,13 @@ one vectorized evaluation of the program (`program_values`, elementwise over a s
 design is a stack of one) per SLSQP step for all the running starts, the same answers as one start
 after another (tests/test_integrated_lockstep.py). A stuck start stops early (`_Stall`): after
 three iterations in a row whose line search ran out of trials, or when its violation has stalled at
->= 1 for 100 iterations. On the paper's example this cuts the lock-step rounds from 1,121 to 317
-and the SLSQP iterations from 3,647 to 2,555, with the same best design (benchmarks/bench_integrated.py,
+>= 1 for 100 iterations. On the paper's example this cuts the lock-step rounds from 1,122 to 284
+and the SLSQP iterations from 3,623 to 2,508, with the same best design (benchmarks/bench_integrated.py,
 tests/test_integrated_lockstep.py); so on every problem of benchmarks/problems with each drive type
 and 64 starts, run with and without the rule.
 """
+import contextlib
+import threading
 import warnings
 from dataclasses import dataclass, replace
 
@@ -85,6 +87,7 @@ class Task:
     centre: np.ndarray = None
     rotation: np.ndarray = None
     compensate: bool = False                 # the deflection-compensated objective (compensation_kernels)
+    line_search_stop: bool = True            # `_Stall`'s line-search rule (off for the polish run)
 
     def to_z(self, x):
         """Nondimensional variables of the design x (module notes)."""
@@ -251,9 +254,9 @@ class _Stall:
       trial points, the most scipy's SLSQP tries: its merit function (objective plus weighted
       violations) did not go down enough along the QP's direction after ten reductions of the
       step, three times in a row, so SLSQP is taking tiny steps that do not descend. On the
-      paper's example one start (41) sits at a corner of the start box with a1 = b0 = b1 and
-      takes 11 trials per iteration for 80 iterations: 1,121 lock-step rounds, the last 420 for it
-      alone. With the rule: 317 rounds. 23 starts stop by it; 13 of them would have ended feasible,
+      paper's example one start (41) runs into a corner of the SLSQP bounds with a1 = b0 = b1 and
+      takes 11 trials per iteration for 80 iterations: 1,122 lock-step rounds, the last ~420 for
+      it alone. With the rule: 284 rounds. 23 starts stop by it; 13 of them would have ended feasible,
       at 205-242 (the best is 3.17, reached by 14 other starts, as before), and 8 of those stop at
       an infeasible point, so 33 starts end feasible, not 41.
       On every problem of benchmarks/problems, with each drive type, the best design is the same
@@ -265,7 +268,8 @@ class _Stall:
       violation >= 1 and still ended feasible, so it was lost; with the line-search rule this rule
       stops no start of the paper's example (1 without it).
 
-    Both depend on the start's own iterates only, so lock-step and one start after another agree."""
+    Both depend on the start's own iterates only, so lock-step and one start after another agree.
+    A stopped start answers the last point SLSQP accepted (`Start._slsqp`)."""
 
     def __init__(self, start):
         self.start, self.best, self.since = start, np.inf, 0
@@ -275,7 +279,7 @@ class _Stall:
         s = self.start
         trials, self.trials_at = s.n_trials - self.trials_at, s.n_trials
         self.failures = self.failures + 1 if trials >= LINE_SEARCH_TRIALS else 0
-        if self.failures >= LINE_SEARCH_FAILURES:
+        if self.failures >= LINE_SEARCH_FAILURES and s.task.line_search_stop:
             raise StopIteration
         if not lockstep.same(zk, s._vkey):
             return                                   # not evaluated here (never so far): no verdict
@@ -286,6 +290,20 @@ class _Stall:
         self.since += 1
         if self.since >= STALL_ITERATIONS and self.best >= STALL_VIOLATION:
             raise StopIteration
+
+
+@contextlib.contextmanager
+def _quiet():
+    """numpy's floating-point warnings off (``np.errstate``, per thread) and, in the main thread,
+    RuntimeWarnings too (scipy's, e.g. a step rounded outside the bounds): ``warnings.catch_warnings``
+    swaps a process-wide filter list, so in an executor's worker threads it would leave a filter
+    behind (two threads entering and leaving out of order restore each other's lists)."""
+    with contextlib.ExitStack() as stack:
+        stack.enter_context(np.errstate(all="ignore"))
+        if threading.current_thread() is threading.main_thread():
+            stack.enter_context(warnings.catch_warnings())
+            warnings.simplefilter("ignore", RuntimeWarning)
+        yield
 
 
 def _now(steps):
@@ -318,7 +336,7 @@ class Start:
         else:
             self.s_branch, self.s_order = task.signs
         self.x, self.ok, self.nit, self.n_solves, self.n_trials = self.x0, False, 0, 0, 0
-        self.lockstep, self.on_done, self._vkey, self._dkey = False, None, None, None
+        self.lockstep, self.on_done, self._vkey, self._dkey, self._accepted = False, None, None, None, None
         self._dxdz = task.length * task.rotation                 # x = c + L R z
 
     def margins(self, x, s_order=False, part=None):
@@ -354,6 +372,7 @@ class Start:
         return self._vval
 
     def _derivatives(self, z):
+        self._accepted = np.array(z)   # SLSQP asks for derivatives at x0 and at each accepted step only
         yield from self._asked(z, DERIVATIVES)
         return self._dval
 
@@ -364,7 +383,7 @@ class Start:
 
     def _slsqp(self, x0):
         """SLSQP from the design x0 (a generator, see `_asked`); returns (design x, feasible)."""
-        self._vkey = self._dkey = None                 # the constraint set may have changed
+        self._vkey = self._dkey = self._accepted = None      # the constraint set may have changed
         t = self.task
         z0 = t.to_z(x0)
         if t.bounds is not None:
@@ -376,15 +395,16 @@ class Start:
             else:
                 con = {"type": "ineq", "fun": lambda z: _now(self._values(z))[1],
                        "jac": lambda z: _now(self._derivatives(z))[1]}
-                with warnings.catch_warnings(), np.errstate(all="ignore"):
-                    warnings.simplefilter("ignore", RuntimeWarning)
+                with _quiet():
                     from scipy.optimize import minimize
                     res = minimize(lambda z: _now(self._values(z))[0], z0, jac=lambda z: _now(self._derivatives(z))[0],
                                    method="SLSQP", bounds=t.bounds, constraints=[con], options=t.options,
                                    callback=_Stall(self))
         except (ValueError, ArithmeticError, np.linalg.LinAlgError):  # a failed start is not feasible
             return x0, False
-        z = res.x
+        # stopped by `_Stall` (status 99): scipy returns the first trial point of the next step,
+        # untried; the last point SLSQP accepted is the start's answer
+        z = self._accepted if res.status == 99 and self._accepted is not None else res.x
         self.nit, self.n_solves = self.nit + int(res.get("nit", 0)), self.n_solves + 1
         ok = bool(np.all(np.isfinite(z)) and np.all((yield from self._values(z))[1] >= -FEASIBILITY_TOL))
         return t.to_x(z), ok
@@ -423,8 +443,7 @@ class Start:
     def solve(self):
         """The start's `Run`, its solves one after another, evaluated directly (as in lock-step,
         without the warnings of designs where the program is undefined: those are handled)."""
-        with warnings.catch_warnings(), np.errstate(all="ignore"):
-            warnings.simplefilter("ignore", RuntimeWarning)
+        with _quiet():
             return _now(self.steps())
 
 
@@ -435,6 +454,7 @@ def run_start(task):
 
 def polish_task(task, run):
     """The task of a last SLSQP run from ``run`` with ``ftol=0`` (SLSQP's ftol is absolute), its
-    signs held."""
+    signs held, without the line-search stop (near an exact optimum with ftol 0, line searches run
+    out of trials as a matter of course: the run goes on to SLSQP's own stop or ``maxiter``)."""
     return replace(task, x0=run.x, options={**task.options, "ftol": 0.0, "maxiter": 100},
-                   signs=(run.branch, run.order))
+                   signs=(run.branch, run.order), line_search_stop=False)

@@ -118,8 +118,8 @@ def _exact_dyads(pts, centre, axes, spread, size):
 
 
 def latin_hypercube(n, d, rng):
-    """n points of a scrambled Latin hypercube in [0, 1)^d (McKay, Beckman and Conover 1979): each
-    of the d coordinates takes one point in each of the n strata ``[(k - 1) / n, k / n)``, at a
+    """n points of a scrambled Latin hypercube in (0, 1]^d (McKay, Beckman and Conover 1979): each
+    of the d coordinates takes one point in each of the n strata ``((k - 1) / n, k / n]``, at a
     uniform random place in it, the strata in a random order per coordinate. The numbers are drawn
     from a child of the generator ``rng`` (``rng.spawn(1)[0]``), so they are the very numbers of
     ``scipy.stats.qmc.LatinHypercube(d, rng=rng).random(n)`` (strength 1, scrambled, not optimized;
