@@ -19,6 +19,7 @@ from fourbar.design.posefile import read_poses
 from fourbar.studies import integrated as integrated_module
 from fourbar.studies import integrated_lockstep as il
 from fourbar.studies import integrated_program as ip
+from fourbar.studies import integrated_stops as stops
 
 PROBLEMS = Path(__file__).resolve().parents[1] / "benchmarks" / "problems"
 PLANTED = json.loads((PROBLEMS / "planted.json").read_text())
@@ -164,7 +165,7 @@ def test_line_search_rule_keeps_the_best_design(monkeypatch):
         res = fourbar.integrated_synthesis(ex.points, ex.load_case, displacements="affine", progress=False)
         return res, sum(s.nit for s in made)
     with_rule, nit_with = run()
-    monkeypatch.setattr(ip, "LINE_SEARCH_FAILURES", 10**9)
+    monkeypatch.setattr(stops, "LINE_SEARCH_FAILURES", 10**9)
     without, nit_without = run()
     assert with_rule.success and without.success
     assert with_rule.objective == pytest.approx(without.objective, rel=1e-9)

@@ -27,16 +27,14 @@ its answer do not depend on the length unit, the placement or the orientation of
 Without an executor the starts run in lock-step (:func:`fourbar.studies.integrated_lockstep.run_starts`):
 one vectorized evaluation of the program (`program_values`, elementwise over a stack; a single
 design is a stack of one) per SLSQP step for all the running starts, the same answers as one start
-after another (tests/test_integrated_lockstep.py). A stuck start stops early (`_Stall`): after
-three iterations in a row whose line search ran out of trials, or when its violation has stalled at
->= 1 for 100 iterations. On the paper's example this cuts the lock-step rounds from 1,122 to 284
-and the SLSQP iterations from 3,623 to 2,508, with the same best design (benchmarks/bench_integrated.py,
-tests/test_integrated_lockstep.py); so on every problem of benchmarks/problems with each drive type
-and 64 starts, run with and without the rule.
+after another (tests/test_integrated_lockstep.py). A stuck start stops early
+(:mod:`fourbar.studies.integrated_stops`): after three iterations in a row whose line search ran
+out of trials, or when its violation has stalled at >= 1 for 100 iterations. On the paper's
+example this cuts the lock-step rounds from 1,122 to 284 and the SLSQP iterations from 3,623 to
+2,508, with the same best design (benchmarks/bench_integrated.py, tests/test_integrated_lockstep.py);
+so on every problem of benchmarks/problems with each drive type and 64 starts, run with and
+without the rule.
 """
-import contextlib
-import threading
-import warnings
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -46,6 +44,8 @@ from ..model.poses import d_entries
 from ..synthesis import kernels, lockstep
 import fourbar.synthesis.compensation_kernels as compensation_kernels
 from ..synthesis.lockstep import BOTH, DERIVATIVES, VALUES
+from .integrated_stops import (LINE_SEARCH_FAILURES, LINE_SEARCH_TRIALS, STALL_ITERATIONS,  # noqa: F401
+                               STALL_VIOLATION, _quiet, _Stall)
 
 #: A start is feasible when every margin is >= -FEASIBILITY_TOL.
 FEASIBILITY_TOL = 1e-8
@@ -55,18 +55,6 @@ MU_MARGIN = 1e-6
 GRASHOF_MARGINS = {"crank-rocker": (_gk.crank_rocker_margins, _gk.crank_rocker_jacobian),
                    "double-crank": (_gk.double_crank_margins, _gk.double_crank_jacobian)}
 _LOCKED = -1e6
-#: Early stop of a hopeless start: SLSQP stops when the worst violation (-min margin) has stayed at
-#: least STALL_VIOLATION for STALL_ITERATIONS iterations without a 1 % improvement (`_Stall`).
-STALL_ITERATIONS = 100
-STALL_VIOLATION = 1.0
-#: scipy's SLSQP line search tries at most this many points per iteration (the full step and ten
-#: reductions) and then takes the last one, whether or not the merit function went down.
-LINE_SEARCH_TRIALS = 11
-#: Early stop of a stuck start: SLSQP stops after this many iterations in a row whose line search
-#: ran out of trials (`_Stall`).
-LINE_SEARCH_FAILURES = 3
-
-
 @dataclass(frozen=True, eq=False)
 class Task:
     """Everything one start needs (picklable, for an executor). ``mu``: (mu_min, mu_max) in deg;
@@ -244,66 +232,6 @@ def _objective(x, task, derivative):
 def _finite(a):
     """``np.nan_to_num(a)`` (nan -> 0, +-inf -> +-max), without its work when every entry is finite."""
     return a if np.isfinite(a).all() else np.nan_to_num(a)
-
-
-class _Stall:
-    """SLSQP callback: raises StopIteration (scipy then returns the current point) when a start is
-    stuck, by either of two rules:
-
-    - **line search**: the last ``LINE_SEARCH_FAILURES`` iterations each took ``LINE_SEARCH_TRIALS``
-      trial points, the most scipy's SLSQP tries: its merit function (objective plus weighted
-      violations) did not go down enough along the QP's direction after ten reductions of the
-      step, three times in a row, so SLSQP is taking tiny steps that do not descend. On the
-      paper's example one start (41) runs into a corner of the SLSQP bounds with a1 = b0 = b1 and
-      takes 11 trials per iteration for 80 iterations: 1,122 lock-step rounds, the last ~420 for
-      it alone. With the rule: 284 rounds. 23 starts stop by it; 13 of them would have ended feasible,
-      at 205-242 (the best is 3.17, reached by 14 other starts, as before), and 8 of those stop at
-      an infeasible point, so 33 starts end feasible, not 41.
-      On every problem of benchmarks/problems, with each drive type, the best design is the same
-      (to rounding, for the exact ones: objective 26 below 1e-16).
-    - **violation**: the worst violation at the iterates has not improved by 1 % for
-      ``STALL_ITERATIONS`` iterations while it is at least ``STALL_VIOLATION``. Such a start ends
-      infeasible anyway (starts at violations >= 2e4, a lock-up, ``_LOCKED``, running to maxiter
-      = 300). One paper start (objective 205, not the best 3.17) stalled for 156 iterations at a
-      violation >= 1 and still ended feasible, so it was lost; with the line-search rule this rule
-      stops no start of the paper's example (1 without it).
-
-    Both depend on the start's own iterates only, so lock-step and one start after another agree.
-    A stopped start answers the last point SLSQP accepted (`Start._slsqp`)."""
-
-    def __init__(self, start):
-        self.start, self.best, self.since = start, np.inf, 0
-        self.trials_at, self.failures = start.n_trials, 0
-
-    def __call__(self, zk):
-        s = self.start
-        trials, self.trials_at = s.n_trials - self.trials_at, s.n_trials
-        self.failures = self.failures + 1 if trials >= LINE_SEARCH_TRIALS else 0
-        if self.failures >= LINE_SEARCH_FAILURES and s.task.line_search_stop:
-            raise StopIteration
-        if not lockstep.same(zk, s._vkey):
-            return                                   # not evaluated here (never so far): no verdict
-        worst = -float(np.min(s._vval[1]))
-        if worst < self.best * 0.99:
-            self.best, self.since = worst, 0
-            return
-        self.since += 1
-        if self.since >= STALL_ITERATIONS and self.best >= STALL_VIOLATION:
-            raise StopIteration
-
-
-@contextlib.contextmanager
-def _quiet():
-    """numpy's floating-point warnings off (``np.errstate``, per thread) and, in the main thread,
-    RuntimeWarnings too (scipy's, e.g. a step rounded outside the bounds): ``warnings.catch_warnings``
-    swaps a process-wide filter list, so in an executor's worker threads it would leave a filter
-    behind (two threads entering and leaving out of order restore each other's lists)."""
-    with contextlib.ExitStack() as stack:
-        stack.enter_context(np.errstate(all="ignore"))
-        if threading.current_thread() is threading.main_thread():
-            stack.enter_context(warnings.catch_warnings())
-            warnings.simplefilter("ignore", RuntimeWarning)
-        yield
 
 
 def _now(steps):

@@ -1,0 +1,88 @@
+"""When a start of the integrated synthesis stops early, and how its direct runs keep quiet.
+
+`_Stall` is the SLSQP callback of every start (:mod:`fourbar.studies.integrated_program`): it
+stops a stuck start by either of two rules, each depending on that start's own iterates only, so
+lock-step and one start after another agree. `_quiet` is the warnings context of a start run
+directly, in this process or an executor's.
+"""
+import contextlib
+import threading
+import warnings
+
+import numpy as np
+
+from ..synthesis import lockstep
+
+__all__ = ["LINE_SEARCH_TRIALS", "LINE_SEARCH_FAILURES", "STALL_ITERATIONS", "STALL_VIOLATION"]
+
+#: Early stop of a hopeless start: SLSQP stops when the worst violation (-min margin) has stayed at
+#: least STALL_VIOLATION for STALL_ITERATIONS iterations without a 1 % improvement (`_Stall`).
+STALL_ITERATIONS = 100
+STALL_VIOLATION = 1.0
+#: scipy's SLSQP line search tries at most this many points per iteration (the full step and ten
+#: reductions) and then takes the last one, whether or not the merit function went down.
+LINE_SEARCH_TRIALS = 11
+#: Early stop of a stuck start: SLSQP stops after this many iterations in a row whose line search
+#: ran out of trials (`_Stall`).
+LINE_SEARCH_FAILURES = 3
+
+
+class _Stall:
+    """SLSQP callback: raises StopIteration (scipy then returns the current point) when a start is
+    stuck, by either of two rules:
+
+    - **line search**: the last ``LINE_SEARCH_FAILURES`` iterations each took ``LINE_SEARCH_TRIALS``
+      trial points, the most scipy's SLSQP tries: its merit function (objective plus weighted
+      violations) did not go down enough along the QP's direction after ten reductions of the
+      step, three times in a row, so SLSQP is taking tiny steps that do not descend. On the
+      paper's example one start (41) runs into a corner of the SLSQP bounds with a1 = b0 = b1 and
+      takes 11 trials per iteration for 80 iterations: 1,122 lock-step rounds, the last ~420 for
+      it alone. With the rule: 284 rounds. 23 starts stop by it; 13 of them would have ended feasible,
+      at 205-242 (the best is 3.17, reached by 14 other starts, as before), and 8 of those stop at
+      an infeasible point, so 33 starts end feasible, not 41.
+      On every problem of benchmarks/problems, with each drive type, the best design is the same
+      (to rounding, for the exact ones: objective 26 below 1e-16).
+    - **violation**: the worst violation at the iterates has not improved by 1 % for
+      ``STALL_ITERATIONS`` iterations while it is at least ``STALL_VIOLATION``. Such a start ends
+      infeasible anyway (starts at violations >= 2e4, a lock-up, ``integrated_program._LOCKED``, running to maxiter
+      = 300). One paper start (objective 205, not the best 3.17) stalled for 156 iterations at a
+      violation >= 1 and still ended feasible, so it was lost; with the line-search rule this rule
+      stops no start of the paper's example (1 without it).
+
+    Both depend on the start's own iterates only, so lock-step and one start after another agree.
+    A stopped start answers the last point SLSQP accepted
+    (:meth:`fourbar.studies.integrated_program.Start._slsqp`)."""
+
+    def __init__(self, start):
+        self.start, self.best, self.since = start, np.inf, 0
+        self.trials_at, self.failures = start.n_trials, 0
+
+    def __call__(self, zk):
+        s = self.start
+        trials, self.trials_at = s.n_trials - self.trials_at, s.n_trials
+        self.failures = self.failures + 1 if trials >= LINE_SEARCH_TRIALS else 0
+        if self.failures >= LINE_SEARCH_FAILURES and s.task.line_search_stop:
+            raise StopIteration
+        if not lockstep.same(zk, s._vkey):
+            return                                   # not evaluated here (never so far): no verdict
+        worst = -float(np.min(s._vval[1]))
+        if worst < self.best * 0.99:
+            self.best, self.since = worst, 0
+            return
+        self.since += 1
+        if self.since >= STALL_ITERATIONS and self.best >= STALL_VIOLATION:
+            raise StopIteration
+
+
+@contextlib.contextmanager
+def _quiet():
+    """numpy's floating-point warnings off (``np.errstate``, per thread) and, in the main thread,
+    RuntimeWarnings too (scipy's, e.g. a step rounded outside the bounds): ``warnings.catch_warnings``
+    swaps a process-wide filter list, so in an executor's worker threads it would leave a filter
+    behind (two threads entering and leaving out of order restore each other's lists)."""
+    with contextlib.ExitStack() as stack:
+        stack.enter_context(np.errstate(all="ignore"))
+        if threading.current_thread() is threading.main_thread():
+            stack.enter_context(warnings.catch_warnings())
+            warnings.simplefilter("ignore", RuntimeWarning)
+        yield
