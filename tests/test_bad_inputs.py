@@ -6,6 +6,7 @@ values of the wrong type, shape, finiteness or range. The expected outcome is a 
 (or subclass) whose message contains the argument's name.
 """
 import math
+import warnings
 
 import numpy as np
 import pytest
@@ -158,11 +159,17 @@ def test_baseline_is_valid(fn, base):
 @pytest.mark.parametrize("fn, kwargs, fragment", [
     (fourbar.euler_critical_load, dict(E=1.0, I=1.0, L=1e-200), "overflow"),
     (fourbar.cantilever_deflection, dict(P=1e300, L=1e3, E=1.0, I=1e-300), "overflow"),
+    (fourbar.johnson_slenderness_limit, dict(E=1e308, yield_strength=5e-324), "overflow"),
+    (fourbar.johnson_critical_load, dict(E=1e-300, I=1.0, A=1.0, L=1e200, yield_strength=1e200), "overflow"),
     (fourbar.RoundRod, dict(E=29e6, diameter=1e-100), "underflow"),
 ])
 def test_overflow_and_underflow_are_named(fn, kwargs, fragment):
-    with pytest.raises(ValueError, match=fragment):
-        fn(**kwargs)
+    """A clear ValueError, and no floating-point RuntimeWarning from inside the generated code
+    on the way (the warnings filter turns one into an error)."""
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        with pytest.raises(ValueError, match=fragment):
+            fn(**kwargs)
 
 
 def test_misspelled_keyword_lists_the_valid_ones():

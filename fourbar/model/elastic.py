@@ -19,23 +19,22 @@ __all__ = ["RoundRod", "LoadCase", "solid_round_area", "solid_round_second_momen
 def solid_round_area(d):
     """Area ``pi d^2 / 4`` of a solid round section of diameter ``d`` (> 0)."""
     d = positive(d, "d")
-    return _scalar(nonzero_result(finite_result(_gen.solid_round_area(d), "the area pi d^2/4", lambda: f"d = {d}"),
+    return _scalar(nonzero_result(_checked(_gen.solid_round_area, (d,), "the area pi d^2/4", lambda: f"d = {d}"),
                                   "the area pi d^2/4", lambda: f"d = {d}"))
 
 
 def solid_round_second_moment(d):
     """Second moment of area ``pi d^4 / 64`` of a solid round section of diameter ``d`` (> 0)."""
     d = positive(d, "d")
-    I = _gen.solid_round_second_moment(d)
-    return _scalar(nonzero_result(finite_result(I, "the second moment pi d^4/64", lambda: f"d = {d}"),
-                                  "the second moment pi d^4/64", lambda: f"d = {d}"))
+    I = _checked(_gen.solid_round_second_moment, (d,), "the second moment pi d^4/64", lambda: f"d = {d}")
+    return _scalar(nonzero_result(I, "the second moment pi d^4/64", lambda: f"d = {d}"))
 
 
 def euler_critical_load(E, I, L):
     """Euler's critical load of a pinned-pinned column, ``P_cr = pi^2 E I / L^2`` (eq 19)."""
     E, I, L = positive(E, "E"), positive(I, "I"), positive(L, "L")
-    return _scalar(finite_result(_gen.euler_critical_load(E, I, L), "Euler's load pi^2 E I / L^2 (eq 19)",
-                                 lambda: f"E = {E}, I = {I}, L = {L}"))
+    return _scalar(_checked(_gen.euler_critical_load, (E, I, L), "Euler's load pi^2 E I / L^2 (eq 19)",
+                            lambda: f"E = {E}, I = {I}, L = {L}"))
 
 
 def cantilever_deflection(P, L, E, I):
@@ -44,20 +43,22 @@ def cantilever_deflection(P, L, E, I):
     ``P`` may have either sign (the deflection has its sign); L, E, I must be positive.
     """
     P, L, E, I = array(P, "P"), positive(L, "L"), positive(E, "E"), positive(I, "I")
-    return _scalar(finite_result(_gen.cantilever_deflection(P, L, E, I), "the deflection P L^3 / (3 E I) (eq 22)",
-                                 lambda: f"P = {P}, L = {L}, E = {E}, I = {I}"))
+    return _scalar(_checked(_gen.cantilever_deflection, (P, L, E, I), "the deflection P L^3 / (3 E I) (eq 22)",
+                            lambda: f"P = {P}, L = {L}, E = {E}, I = {I}"))
 
 
 def cantilever_tip_slope(P, L, E, I):
     """Tip slope of a cantilever under a transverse tip load, ``P L^2 / (2 E I)``."""
     P, L, E, I = array(P, "P"), positive(L, "L"), positive(E, "E"), positive(I, "I")
-    return _scalar(finite_result(_gen.cantilever_tip_slope(P, L, E, I), "the tip slope P L^2 / (2 E I)",
-                                 lambda: f"P = {P}, L = {L}, E = {E}, I = {I}"))
+    return _scalar(_checked(_gen.cantilever_tip_slope, (P, L, E, I), "the tip slope P L^2 / (2 E I)",
+                            lambda: f"P = {P}, L = {L}, E = {E}, I = {I}"))
 
 
 def johnson_slenderness_limit(E, yield_strength):
     """Slenderness ``L/r = pi sqrt(2 E / sigma_y)`` where Johnson's parabola meets Euler's curve."""
-    return _scalar(_gen.johnson_slenderness_limit(positive(E, "E"), positive(yield_strength, "yield_strength")))
+    E, sy = positive(E, "E"), positive(yield_strength, "yield_strength")
+    return _scalar(_checked(_gen.johnson_slenderness_limit, (E, sy), "Johnson's slenderness limit pi sqrt(2 E / sigma_y)",
+                            lambda: f"E = {E}, yield_strength = {sy}"))
 
 
 def johnson_critical_load(E, I, A, L, yield_strength):
@@ -66,8 +67,10 @@ def johnson_critical_load(E, I, A, L, yield_strength):
     Meant for columns shorter than :func:`johnson_slenderness_limit`; use :func:`critical_load` to
     pick Euler or Johnson by slenderness.
     """
-    return _scalar(_gen.johnson_critical_load(positive(E, "E"), positive(I, "I"), positive(A, "A"),
-                                              positive(L, "L"), positive(yield_strength, "yield_strength")))
+    args = (positive(E, "E"), positive(I, "I"), positive(A, "A"), positive(L, "L"),
+            positive(yield_strength, "yield_strength"))
+    return _scalar(_checked(_gen.johnson_critical_load, args, "Johnson's load A (sigma_y - sigma_y^2 (L/r)^2 / (4 pi^2 E))",
+                            lambda: "E = {}, I = {}, A = {}, L = {}, yield_strength = {}".format(*args)))
 
 
 def critical_load(E, I, A, L, yield_strength=None):
@@ -84,6 +87,14 @@ def _johnson_applies(E, I, A, L, yield_strength):
     """True where the column is shorter than Johnson's limit: ``L / sqrt(I/A) < pi sqrt(2 E / sigma_y)``
     (unchecked inputs: used inside the solvers' loops too)."""
     return np.asarray(L) / np.sqrt(np.asarray(I) / np.asarray(A)) < _gen.johnson_slenderness_limit(E, yield_strength)
+
+
+def _checked(formula, args, what, inputs):
+    """``formula(*args)`` (generated code), evaluated without floating-point warnings; a ValueError
+    naming ``what`` and the ``inputs`` where it overflows (:func:`fourbar._validate.finite_result`)."""
+    with np.errstate(all="ignore"):
+        value = formula(*args)
+    return finite_result(value, what, inputs)
 
 
 def _scalar(x):
