@@ -172,6 +172,12 @@ def test_overflow_and_underflow_are_named(fn, kwargs, fragment):
             fn(**kwargs)
 
 
+@pytest.mark.parametrize("keyword", ["n_starts", "seed"])
+def test_sweep_names_the_multistart_keywords_it_does_not_take(keyword):
+    with pytest.raises(ValueError, match=f"sweep does not take \\['{keyword}'\\]"):
+        fourbar.sweep(PTS, LC, [-1.0], X, **{keyword: 2})
+
+
 def test_misspelled_keyword_lists_the_valid_ones():
     with pytest.raises(ValueError) as info:
         fourbar.sweep(PTS, LC, [-1.0], X, continuaton=True)

@@ -83,6 +83,8 @@ def run_task(task):
 
 
 _SWEEP_KEYWORDS = {"coordinate", "continuation", "executor", "vectorized"}
+#: synthesize's keywords of its seeded multistart (without x0), which a sweep (from x0) has not.
+_MULTISTART_KEYWORDS = ("n_starts", "seed")
 
 
 def _synthesize_keywords():
@@ -131,7 +133,12 @@ def sweep(points, load_case, values, x0, coordinate="a0x", continuation=False, e
     if vals.ndim != 1 or vals.size == 0:
         raise ValueError(f"values must be a non-empty 1-D array, got shape {vals.shape}")
     x0 = _start_vector(x0)
-    allowed = _SYNTHESIZE_KEYWORDS - {"points", "load_case", "x0"}
+    allowed = _SYNTHESIZE_KEYWORDS - {"points", "load_case", "x0"} - set(_MULTISTART_KEYWORDS)
+    multistart = sorted(set(synth_kwargs) & set(_MULTISTART_KEYWORDS))
+    if multistart:
+        raise ValueError(f"sweep does not take {multistart}: every value is solved from x0 (with continuation, "
+                         "from the previous value's answer), one start each; for seeded starts call "
+                         "fourbar.synthesize with the coordinate held (fixed=...) for each value")
     unknown = sorted(set(synth_kwargs) - allowed)
     if unknown:
         import difflib
