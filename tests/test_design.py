@@ -188,3 +188,32 @@ def test_size_sections_bad_options_exit_2(tmp_path, capsys, args, fragment):
     src = _write_points_csv(tmp_path / "p.csv", _planted_points())
     assert main(["design", str(src), *args]) == 2
     assert fragment in capsys.readouterr().err
+
+
+def test_missed_poses_the_summaries_name_the_limits_where_the_mechanism_is():
+    """A torque limit the exact mechanism cannot meet: the syntheses hold eq 18 at their synthesis
+    configurations (feasible) and miss the poses; at the configurations the mechanism reaches the
+    torque differs. The summaries say so, with the utilisation design_loads reports (the per-pose
+    table): synthesize ends with eq 18 active (u = 1 within round-off: it holds), the integrated
+    synthesis over the limit; the design's verdict names the excess."""
+    from fourbar._text import utilisation_number
+    from fourbar.studies.loads import design_loads
+    pts = _planted_points()
+    lc = fourbar.LoadCase(force=(0, -500), tau_max=5e3, delta_max=0.5, crank=fourbar.RoundRod(2e5, 12),
+                          follower=fourbar.RoundRod(2e5, 8))
+    seen = set()
+    for res in (fourbar.synthesize(pts, lc),
+                fourbar.integrated_synthesis(pts, lc, grashof=None, mu_min=20, mu_max=160, n_starts=8, progress=False)):
+        assert res.success and not res.reached
+        u = np.nanmax(design_loads(res.x, pts, lc).utilisation["torque"])
+        text = res.summary()
+        if u > 1 + 1e-8:
+            assert f"over its limit: torque utilisation {utilisation_number(u)}" in text, text
+        else:
+            assert "every limit holds" in text and "EXCEEDED" not in text, text
+        seen.add(u > 1 + 1e-8)
+    assert seen == {True, False}
+    des = fourbar.design.make_design(pts, lc, mu_min=20, mu_max=160, n_starts=8, units="mm")
+    u = np.nanmax(des.loads.utilisation["torque"])
+    assert u > 1.0 and not des.ok
+    assert "torque over its limit at the configuration reached at pose" in des.summary()

@@ -12,7 +12,9 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .._jsonable import jsonable
+from .._text import utilisation_number
 from .._validate import number
+from ..model.limits import exceeds
 from ..model.records import load_case_from_record, load_case_record
 from ..model.mechanism import PIVOTS, as_fourbar
 from ..model.poses import pose_size, validate_points
@@ -88,20 +90,31 @@ class Design:
                          f"over that motion")
         else:
             lines.append(f"drive type: {self.drive_type}; the mechanism does not assemble along the motion")
+        fails = [] if self.reached else [f"poses missed (worst pose error {np.nanmax(self.pose_error):.4g}{sp})"]
+        if not self.feasible:
+            fails.append("the synthesis did not meet its constraints and checks (see below)")
         if self.loads is not None:
             lim = {"torque": ("|T|", "tau_max", u.get("torque", "")), "deflection": ("delta", "delta_max", L),
                    "buckling": ("R_b", "P_cr", u.get("force", ""))}
             for name, (sym, lname, unit) in lim.items():
                 util = self.loads.utilisation[name]
+                if not np.any(np.isfinite(util)):
+                    lines.append(f"{name}: not evaluated (no pose reached)")
+                    continue
                 j = int(np.nanargmax(np.where(np.isfinite(util), util, -np.inf)))
                 val = {"torque": abs(self.loads.torque[j]), "deflection": self.loads.crank_deflection[j],
                        "buckling": max(self.loads.follower_force[j], 0.0)}[name]
                 limit = {"torque": self.load_case.tau_max, "deflection": self.load_case.delta_max,
                          "buckling": self.loads.buckling_load[j]}[name]
                 us = f" {unit}" if unit else ""
-                lines.append(f"{name}: {sym} {val:.4g}{us} / {lname} {limit:.4g}{us} = utilisation {util[j]:.3f} "
-                             f"(pose {j + 1}){'  EXCEEDED' if util[j] > 1 else ''}")
-        lines.append(f"verdict: {'meets everything' if self.ok else 'does NOT meet everything'}; {self.message}")
+                over = bool(exceeds(util[j]))
+                lines.append(f"{name}: {sym} {val:.4g}{us} / {lname} {limit:.4g}{us} = utilisation "
+                             f"{utilisation_number(util[j])} (pose {j + 1}){'  EXCEEDED' if over else ''}")
+                if over:
+                    fails.append(f"{name} over its limit at the configuration reached at pose {j + 1} "
+                                 f"(utilisation {utilisation_number(util[j])})")
+        verdict = "meets everything" if self.ok else "does NOT meet everything: " + "; ".join(fails)
+        lines.append(f"verdict: {verdict}; synthesis: {self.message}")
         return "\n".join(lines)
 
     def to_dict(self):

@@ -24,6 +24,10 @@ when the displacement matrices are affine (rounded data).
 The solver keeps smooth margins internally (:mod:`fourbar.synthesis.kernels`):
 ``1 - u^2`` for torque and deflection, ``1 - u`` for buckling, feasible where >= 0;
 :func:`utilisation_from_margins` converts them, so that what a user reads is always ``u``.
+
+A limit is **exceeded** where ``u > 1 + UTILISATION_TOL`` (:func:`exceeds`): the syntheses accept
+margins down to -1e-8 (their ``FEASIBILITY_TOL``), so a limit that is active at their answer ends
+within about 5e-9 of ``u = 1``, on either side; such a design meets its limits here too.
 """
 from dataclasses import dataclass
 
@@ -34,7 +38,8 @@ from .._jsonable import jsonable
 from .records import load_case_record, units_record
 from .statics import lockup_mask, static_loads
 
-__all__ = ["LIMIT_NAMES", "Limit", "LimitCheck", "check_limits", "utilisation_from_margins"]
+__all__ = ["LIMIT_NAMES", "Limit", "LimitCheck", "check_limits", "limits_where_reached", "utilisation_from_margins",
+           "exceeds", "UTILISATION_TOL"]
 
 #: The three limits, in the order of the synthesis constraints (eqs 18, 21, 25 are torque,
 #: buckling, deflection there; here the order is the reading order below).
@@ -43,6 +48,15 @@ LIMIT_NAMES = ("torque", "deflection", "buckling")
 LIMIT_SYMBOLS = {"torque": ("|T|", "tau_max", "torque"), "deflection": ("delta", "delta_max", "length"),
                  "buckling": ("R_b", "P_cr", "force")}
 _MARGIN_COLUMN = {"torque": 0, "buckling": 1, "deflection": 2}     # columns of the solver's margins
+#: A utilisation above 1 + UTILISATION_TOL exceeds its limit (module notes: the syntheses' margin
+#: tolerance, 1e-8, allows u up to sqrt(1 + 1e-8) for torque and deflection, 1 + 1e-8 for buckling).
+UTILISATION_TOL = 1e-8
+
+
+def exceeds(u):
+    """Where the utilisation ``u`` (array) exceeds its limit: ``u > 1 + UTILISATION_TOL`` (False at NaN)."""
+    with np.errstate(invalid="ignore"):
+        return np.asarray(u, float) > 1.0 + UTILISATION_TOL
 
 
 @dataclass(frozen=True, eq=False)
@@ -68,8 +82,8 @@ class Limit:
 
     @property
     def exceeded_poses(self):
-        """1-based poses where the utilisation is above 1."""
-        return (np.flatnonzero(self.evaluated & (np.nan_to_num(self.utilisation) > 1.0)) + 1).tolist()
+        """1-based poses where the utilisation exceeds the limit (:func:`exceeds`)."""
+        return (np.flatnonzero(self.evaluated & exceeds(self.utilisation)) + 1).tolist()
 
     def describe(self, unit="", fmt=".4g"):
         """One line: ``torque: |T| 1963 in-lbf / tau_max 2200 in-lbf = 0.892 (pose 5)``."""
@@ -106,7 +120,7 @@ class LimitCheck:
 
     @property
     def ok(self):
-        """Every limit holds (utilisation <= 1) at every evaluated pose, and no pose locks up."""
+        """Every limit holds (utilisation <= 1, :func:`exceeds`) at every evaluated pose, and no pose locks up."""
         return not self.locked.any() and not any(lim.exceeded_poses for lim in self.limits)
 
     @property
@@ -127,6 +141,19 @@ class LimitCheck:
                          "follower_force": self.follower_force, "crank_transverse_load": self.crank_transverse_load,
                          "locked": self.locked, "ok": self.ok, "violated": self.violated, "note": self.note,
                          "load_case": load_case_record(self.load_case), "configurations": self.configurations})
+
+
+def limits_where_reached(pose_error, load_case):
+    """:func:`check_limits` at the configurations a mechanism reaches: ``pose_error`` (a
+    :class:`fourbar.model.reach.PoseError`) gives its crank angles and branch; the load acts at
+    the reached q; a pose it cannot reach is not evaluated. Where the poses are missed these
+    differ from the synthesis configurations ``D_j a1, D_j b1`` at which the syntheses hold the
+    limits (eqs 18, 21, 25), and so may the utilisations."""
+    from .mechanism import as_fourbar
+    fb = as_fourbar(pose_error.mechanism, pose_error.prescribed)
+    asm = fb.assemble(pose_error.theta, branch=pose_error.branch, check=False)
+    return check_limits(fb.a0, asm.a1, fb.b0, asm.b1, np.asarray(asm.points)[:, 1], load_case,
+                        evaluate=np.asarray(pose_error.reachable, bool))
 
 
 def check_limits(a0, a1, b0, b1, q, load_case, evaluate=None):

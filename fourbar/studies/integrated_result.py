@@ -6,7 +6,7 @@ import numpy as np
 
 from .._jsonable import jsonable
 from ..model.reach import PoseError, pose_error
-from ..synthesis.result import loaded_phrases, reach_verdict
+from ..synthesis.result import loaded_phrases, reach_verdict, reached_limits_phrase
 
 __all__ = ["DRIVES", "IntegratedResult", "loaded_pose_errors"]
 
@@ -75,7 +75,9 @@ class IntegratedResult:
                 f"{_verdict(self)}), {rotation}; "
                 f"{self.grashof_type}, input driven {'through a' if self.drive == DRIVES[0] else 'over'} {self.drive}; {mu}; "
                 f"{'compensated objective' if self.compensated else 'objective 26'} = {self.objective:.6g}; "
-                f"{'feasible' if self.success else 'NOT feasible'}; {self.message}")
+                f"{'feasible' if self.success else 'NOT feasible'}"
+                f"{reached_limits_phrase(self.pose_error, getattr(self.loaded_pose_error, 'load_case', None), self.reached)}"
+                f"; {self.message}")
 
     def to_dict(self):
         """JSON-ready: the mechanism as [x, y] lists, the results and the pose errors."""

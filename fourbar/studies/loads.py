@@ -13,7 +13,7 @@ import numpy as np
 
 from .._jsonable import jsonable
 from ..model.elastic import LoadCase
-from ..model.limits import LIMIT_NAMES, LIMIT_SYMBOLS, check_limits
+from ..model.limits import LIMIT_NAMES, LIMIT_SYMBOLS, exceeds, limits_where_reached
 from ..model.mechanism import as_fourbar
 from ..model.poses import validate_points
 from ..model.reach import pose_error
@@ -44,9 +44,9 @@ class DesignLoads:
 
     @property
     def ok(self):
-        """Every pose reached and every utilisation <= 1."""
-        return bool(self.reached.all() and all(np.all(np.nan_to_num(u, nan=np.inf) <= 1.0)
-                                               for u in self.utilisation.values()))
+        """Every pose reached and every utilisation within its limit (:func:`fourbar.model.limits.exceeds`)."""
+        return bool(self.reached.all() and not any(np.any(exceeds(np.nan_to_num(u, nan=np.inf)))
+                                                   for u in self.utilisation.values()))
 
     def rows(self):
         """One dict per pose, in the output's units."""
@@ -103,8 +103,7 @@ def design_loads(mechanism, points, load_case, units=None):
         units = unit_set("")
     pe = pose_error(fb, pts)
     ok = np.asarray(pe.reachable, bool)
-    asm = fb.assemble(pe.theta, branch=pe.branch, check=False)
-    chk = check_limits(fb.a0, asm.a1, fb.b0, asm.b1, np.asarray(asm.points)[:, 1], load_case, evaluate=ok)
+    chk = limits_where_reached(pe, load_case)
     notes = [n for n in (pe.note, chk.note) if n]
     return DesignLoads(theta_deg=np.degrees(pe.theta), reached=ok, pose_error=pe.max_distance,
                        rotation_error_deg=pe.rotation_error, torque=chk.torque_signed,

@@ -206,7 +206,8 @@ class SynthesisResult:
         return (f"worst pose error {self.worst_pose_error:.4g} rigid{loaded} (tolerance {self.pose_tolerance:.3g}: "
                 f"{_verdict(self)}), {rotation}; "
                 f"{'compensated objective' if self.compensated else 'objective 26'} = {self.fun:.6g}; "
-                f"{'feasible' if self.success else 'NOT feasible'}; {self.message}")
+                f"{'feasible' if self.success else 'NOT feasible'}"
+                f"{reached_limits_phrase(self.pose_error, self.load_case, self.reached)}; {self.message}")
 
     a0 = property(lambda self: self.x[0:2], doc="Crank fixed pivot a0.")
     a1 = property(lambda self: self.x[2:4], doc="Crank moving pivot a1 (first pose; loaded, for a compensated "
@@ -223,6 +224,22 @@ def worst_rotation(pe, loaded=False):
     if r is None or not np.any(np.isfinite(r)):
         return float("nan")
     return float(np.nanmax(np.abs(r)))
+
+
+def reached_limits_phrase(pe, load_case, reached):
+    """With a load case and the poses missed: the limits exceeded at the configurations the
+    mechanism reaches (:func:`fourbar.model.limits.limits_where_reached`; the synthesis holds them at
+    its synthesis configurations only), or that none is; "" otherwise. The one wording of
+    :class:`SynthesisResult` and the integrated synthesis's result."""
+    if reached or load_case is None or pe is None or pe.mechanism is None or not np.any(pe.reachable):
+        return ""
+    from ..model.limits import limits_where_reached
+    from .._text import utilisation_number
+    chk = limits_where_reached(pe, load_case)
+    over = [f"{lim.name} utilisation {utilisation_number(lim.max_utilisation)} (pose {lim.worst_pose})"
+            for lim in chk.limits if lim.exceeded_poses]
+    return ("; at the configurations the mechanism reaches (not the synthesis configurations, the poses being "
+            "missed) " + ("over its limit: " + ", ".join(over) if over else "every limit holds"))
 
 
 def loaded_phrases(has_load_case, compensated, loaded_pe, worst_loaded, rigid_rotation):
