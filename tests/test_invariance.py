@@ -34,6 +34,9 @@ PLANTED_LC = LoadCase(force=[0.0, -10.0], tau_max=1e3, delta_max=1e-1,
 # a start near (not at) the planted mechanism
 PLANTED_X0 = np.concatenate([PLANTED_FB.a0, PLANTED_FB.a1, PLANTED_FB.b0, PLANTED_FB.b1]) + \
     np.array([0.05, -0.03, 0.02, 0.04, -0.04, 0.03, 0.01, -0.05])
+# four poses of the same mechanism: a continuum of exact solutions (Burmester's curves), where the
+# choice among them must not be made by round-off
+PLANTED4 = PLANTED_FB.assemble(np.linspace(0.5, 1.6, 4)).points
 # rtol of the comparison: 1e-6 of the poses' size, as the tolerance of the design's coordinates
 RTOL = 1e-6
 FEW = settings(max_examples=6, deadline=None, derandomize=True)
@@ -89,6 +92,8 @@ def _reference(name):
             _REF[name] = fourbar.synthesize(PLANTED, PLANTED_LC)
         elif name == "planted_x0":
             _REF[name] = fourbar.synthesize(PLANTED, PLANTED_LC, x0=PLANTED_X0)
+        elif name == "planted4":
+            _REF[name] = fourbar.synthesize(PLANTED4)
         elif name == "paper_x0":
             _REF[name] = fourbar.synthesize(EX.points, EX.load_case, x0=EX.initial_guess_at(-1.0))
         else:
@@ -100,10 +105,11 @@ def _check_synthesis(name, s, R, c):
     c = s * c                      # translations in units of the scaled problem (see shifts)
     ref = _reference(name)
     assert ref.success
-    pts, lc = (PLANTED, PLANTED_LC) if name.startswith("planted") else (EX.points, EX.load_case)
+    pts, lc = (PLANTED4, None) if name == "planted4" else (PLANTED, PLANTED_LC) if name.startswith("planted") \
+        else (EX.points, EX.load_case)
     x0 = {"paper_x0": EX.initial_guess_at(-1.0), "planted_x0": PLANTED_X0}.get(name)
     x0 = None if x0 is None else moved(x0, s, R, c)
-    res = fourbar.synthesize(moved(pts, s, R, c), scaled_load_case(lc, s, R), x0=x0)
+    res = fourbar.synthesize(moved(pts, s, R, c), None if lc is None else scaled_load_case(lc, s, R), x0=x0)
     assert res.success == ref.success
     np.testing.assert_allclose(back(res.x, s, R, c), ref.x, rtol=0, atol=RTOL * _size(pts))
     # objective 26 has units length^4
@@ -122,6 +128,21 @@ def test_planted_synthesis_scales(k):
 @given(theta=angles, c=shifts)
 def test_planted_synthesis_rotates_and_translates(theta, c):
     _check_synthesis("planted", 1.0, _rot(theta), c)
+
+
+@FEW
+@given(k=exponents, theta=angles, c=shifts)
+@example(k=3, theta=0.0, c=np.zeros(2))
+@example(k=0, theta=1.274, c=np.array([-51.2, 204.9]))
+def test_four_pose_synthesis_picks_one_exact_solution_in_every_frame(k, theta, c):
+    """Four poses: every start that ends exact ties on objective 26 (round-off decides it, and
+    differs with the frame), so the default synthesis ranks them by pose error, then perimeter;
+    the seeds sample the center-point curve in the poses' own frame, and those without a branch
+    defect come first. The chosen design reaches the poses and is the same in every frame (before,
+    on a 4-pose set: 96, 28 and 0 mm pose error in three frames)."""
+    ref = _reference("planted4")
+    assert ref.reached and fourbar.pose_error(ref.x, PLANTED4).worst < 1e-6 * _size(PLANTED4)
+    _check_synthesis("planted4", 10.0 ** k, _rot(theta), c)
 
 
 def test_planted_synthesis_finds_the_planted_mechanism():
@@ -214,7 +235,7 @@ def test_seeded_starts_move_with_the_problem(k, theta, c):
     from fourbar.synthesis.seeds import seed_designs
     s, R = 10.0 ** k, _rot(theta)
     c = s * c                      # see shifts
-    for pts in (PLANTED, EX.points):
+    for pts in (PLANTED, PLANTED4, EX.points):
         ref = seed_designs(pts)
         got = seed_designs(moved(pts, s, R, c))
         assert len(got.x) == len(ref.x) > 4

@@ -12,7 +12,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .._jsonable import jsonable
-from .._text import utilisation_number
+from .._text import utilisation_fixed, utilisation_number
 from .._validate import number
 from ..model.limits import exceeds
 from ..model.records import load_case_from_record, load_case_record
@@ -109,7 +109,7 @@ class Design:
                 us = f" {unit}" if unit else ""
                 over = bool(exceeds(util[j]))
                 lines.append(f"{name}: {sym} {val:.4g}{us} / {lname} {limit:.4g}{us} = utilisation "
-                             f"{utilisation_number(util[j])} (pose {j + 1}){'  EXCEEDED' if over else ''}")
+                             f"{utilisation_fixed(util[j])} (pose {j + 1}){'  EXCEEDED' if over else ''}")
                 if over:
                     fails.append(f"{name} over its limit at the configuration reached at pose {j + 1} "
                                  f"(utilisation {utilisation_number(util[j])})")

@@ -40,7 +40,7 @@ import numpy as np
 from .._generated import sizing as _gen
 
 from .._jsonable import jsonable
-from .._text import utilisation_number
+from .._text import utilisation_fixed
 from .._validate import positive
 from ..model.limits import check_limits
 from ..model.mechanism import as_fourbar, design_vector
@@ -109,7 +109,7 @@ class SectionSizing:
             if w is None:
                 continue
             lines.append(f"  {lim.name}: {lim.value[w - 1]:.4g} / {lim.limit[w - 1]:.4g} = "
-                         f"{utilisation_number(lim.utilisation[w - 1])} (pose {w}){'  EXCEEDED' if w in lim.exceeded_poses else ''}")
+                         f"{utilisation_fixed(lim.utilisation[w - 1])} (pose {w}){'  EXCEEDED' if w in lim.exceeded_poses else ''}")
         for name, u in self.stress.items():
             if np.any(np.isfinite(u)):
                 j = int(np.nanargmax(u))

@@ -173,7 +173,7 @@ def synthesize(points, load_case=None, x0=None, bounds=None, fixed=None, method=
         return _with_reach(prog.solve())
     first = _prepare(points, load_case, np.zeros(8) + np.arange(8), bounds, fixed, method, jac, options,
                      displacements, compensate_deflection)   # validates every argument once
-    from .seeds import seed_designs
+    from .seeds import perimeter_rank, ranking_objective, seed_designs
     seeds = seed_designs(first.pts, n_space=max(2 * n, 8), seed=seed, displacements=first.D)
     starts = seeds.x[:n]
     if first.bounds is not None:
@@ -188,11 +188,21 @@ def synthesize(points, load_case=None, x0=None, bounds=None, fixed=None, method=
     # feasible first, then those whose mechanism reaches the poses (a dyad pair driven from the wrong
     # side may need to pass a toggle: same objective, poses missed), then the smallest objective; of
     # compensated designs the smallest loaded pose error (what they are judged by: several near-exact
-    # solutions differ there by the linear model's second-order remainder, which the objective omits)
-    best = min(range(len(results)), key=lambda k: (not results[k].success, not (results[k].success and
-                                                                             results[k].reached),
-                                                   results[k].worst_loaded_pose_error if results[k].compensated
-                                                   else results[k].fun))
+    # solutions differ there by the linear model's second-order remainder, which the objective omits).
+    # Exact solutions tie on the objective (`ranking_objective`: their round-off would decide, and
+    # differ with the unit and the frame; 4 poses have a continuum of them): of those the smaller
+    # pose error (to 1e-9 of the size), then the smaller perimeter
+    size = seeds.size
+
+    def rank(k):
+        r = results[k]
+        reached = r.success and r.reached
+        if r.compensated:
+            return (not r.success, not reached, r.worst_loaded_pose_error)
+        f = ranking_objective(r.fun, size)
+        err = round(r.worst_pose_error / size, 9) if f == 0.0 and r.success else 0.0
+        return (not r.success, not reached, f, err, perimeter_rank(r.x, size) if np.all(np.isfinite(r.x)) else np.inf)
+    best = min(range(len(results)), key=rank)
     n_exact = sum(o == "exact" for o in seeds.origin[:len(starts)])
     res = results[best]
     res = dataclasses.replace(res, n_starts=len(results), message=(

@@ -17,7 +17,8 @@ designs that already reach some of the poses exactly:
 
 Designs with a link shorter than ``DEGENERATE_LINK`` times the poses' size are dropped, and
 near-duplicates (closer than ``DEDUPE`` times the size) merged. :func:`seed_designs` returns them
-ordered by objective 26, exact pairs first when they tie.
+ordered by objective 26; where they tie, exact pairs first, then those without a branch defect
+(`_branch_defect`), then the shorter crank.
 """
 from dataclasses import dataclass
 
@@ -27,7 +28,8 @@ from ..model.poses import displacement_matrices, validate_points
 from .burmester import center_point_curve, circle_point_for, exact_dyads
 import fourbar.synthesis.kernels as kernels
 
-__all__ = ["Seeds", "seed_designs", "pose_frame", "latin_hypercube", "BOX_FACTOR", "DEGENERATE_LINK"]
+__all__ = ["Seeds", "seed_designs", "pose_frame", "latin_hypercube", "ranking_objective", "perimeter_rank",
+           "BOX_FACTOR", "DEGENERATE_LINK", "EXACT_OBJECTIVE"]
 
 #: Half-width of the start box, in multiples of the poses' largest half-extent along a principal axis.
 BOX_FACTOR = 2.5
@@ -37,6 +39,11 @@ DEGENERATE_LINK = 1e-2
 DEDUPE = 1e-3
 #: Most 5-pose subsets whose exact dyads seed the starts.
 MAX_SUBSETS = 6
+#: Objective 26 at or below this times size^4 is zero to round-off: an exact solution (planted
+#: problems end at 1e-29 to 1e-20 size^4, the exact solutions of 4 poses, a continuum, at about
+#: 1e-22; the paper's example's best is 0.04 size^4). Exact designs tie (`ranking_objective`):
+#: which of them has the smaller round-off would depend on the unit and the frame.
+EXACT_OBJECTIVE = 1e-16
 
 
 @dataclass(frozen=True, eq=False)
@@ -94,8 +101,9 @@ def _exact_dyads(pts, centre, axes, spread, size):
             except ValueError:                   # a degenerate subset: no exact dyads from it
                 continue
     elif n == 4:
-        try:
-            centres, circles = center_point_curve(pts, n=48)
+        try:                # sampled in the poses' own frame (its line directions start from an axis of
+            local = (pts - centre) @ axes / size           # the frame given): the same dyads in any frame
+            centres, circles = (centre + size * c @ axes.T for c in center_point_curve(local, n=48))
             ok = np.all(np.isfinite(centres), axis=1) & np.all(np.isfinite(circles), axis=1)
             dyads += list(zip(centres[ok], circles[ok]))
         except ValueError:
@@ -115,6 +123,24 @@ def _exact_dyads(pts, centre, axes, spread, size):
     pairs = [np.concatenate([c[0], c[1], f[0], f[1]]) for i, c in enumerate(far) for j, f in enumerate(far)
              if i != j]
     return np.array(pairs).reshape(-1, 8)
+
+
+def ranking_objective(f, size):
+    """Objective 26 ``f`` as the syntheses rank their starts by: 0 for an exact solution (at most
+    ``EXACT_OBJECTIVE * size^4``, ``size`` the poses' RMS size), so that exact solutions tie and
+    are told apart by what they reach and by `perimeter_rank`, the same in any unit and frame;
+    inf where not finite; else ``f``."""
+    f = float(f)
+    return float("inf") if not np.isfinite(f) else 0.0 if f <= EXACT_OBJECTIVE * size ** 4 else f
+
+
+def perimeter_rank(x, size):
+    """The perimeter (the sum of the four link lengths, section 7's compactness) of the design x
+    over the poses' size, to 9 digits: the last tie-break of the syntheses' ranking (the smaller
+    first), a quantity of the design itself, so the same in any unit and frame."""
+    piv = np.asarray(x, float).reshape(4, 2)
+    links = ((0, 1), (1, 3), (2, 3), (0, 2))        # crank, coupler, follower, ground
+    return round(float(sum(np.linalg.norm(piv[j] - piv[i]) for i, j in links)) / size, 9)
 
 
 def latin_hypercube(n, d, rng):
@@ -149,6 +175,19 @@ def _not_degenerate(X, size):
     return shortest >= DEGENERATE_LINK * size
 
 
+def _branch_defect(X, D):
+    """Whether each design (M, 8) has a branch defect at the synthesis configurations: the branch
+    sine (:func:`fourbar._generated.kinematic_constraints.branch_sine`, the sign of the assembly)
+    changes sign between the poses, so the mechanism cannot pass through them all without being
+    taken apart. Of exact solutions tied on the objective (4 poses: a continuum of them) those
+    without come first."""
+    from .._generated.kinematic_constraints import branch_sine
+    from ..model.poses import d_entries
+    with np.errstate(all="ignore"):
+        s = branch_sine(*(X[:, i, None] for i in range(8)), *d_entries(D))
+    return ~(np.all(s > 0, axis=1) | np.all(s < 0, axis=1))
+
+
 def seed_designs(points, n_space=16, seed=0, displacements=None):
     """Starting designs for ``points`` (a :class:`Seeds`): exact dyad pairs and ``n_space``
     space-filling designs, non-degenerate, deduplicated, ordered by objective 26."""
@@ -169,7 +208,7 @@ def seed_designs(points, n_space=16, seed=0, displacements=None):
     # the objective to 9 digits relative to size^4, then the shorter crank first
     rel = np.round(np.where(np.isfinite(f), f / size ** 4, np.inf), 9)
     crank = np.round(np.linalg.norm(X[:, 2:4] - X[:, 0:2], axis=1) / size, 9)
-    order = np.lexsort((crank, origin != "exact", rel))
+    order = np.lexsort((crank, _branch_defect(X, D), origin != "exact", rel))
     X, origin, f = X[order], origin[order], f[order]
     chosen = []
     for k in range(len(X)):                      # keep the first of near-duplicates (the better one)
