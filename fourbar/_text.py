@@ -20,17 +20,6 @@ def format_poses(idx):
     return ("pose " if len(nums) == 1 else "poses ") + ", ".join(runs)
 
 
-def utilisation_fixed(u):
-    """A utilisation to 3 decimals (1.000 at an active limit), more where an excess of the limit
-    (:func:`fourbar.model.limits.exceeds`) would read 1.000."""
-    from .model.limits import exceeds
-    for digits in range(3, 12):
-        text = f"{u:.{digits}f}"
-        if not exceeds(u) or float(text) > 1.0:
-            return text
-    return text
-
-
 def utilisation_number(u):
     """A utilisation to 3 significant digits, more where that would round an excess to 1."""
     for digits in range(3, 10):

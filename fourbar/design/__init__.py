@@ -12,9 +12,9 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .._jsonable import jsonable
-from .._text import utilisation_fixed, utilisation_number
+from .._text import utilisation_number
 from .._validate import number
-from ..model.limits import exceeds
+from ..model.limits import exceeds, utilisation_fixed
 from ..model.records import load_case_from_record, load_case_record
 from ..model.mechanism import PIVOTS, as_fourbar
 from ..model.poses import pose_size, validate_points
@@ -154,7 +154,7 @@ def make_design(points, load_case=None, grashof=None, mu_min=40.0, mu_max=140.0,
     :func:`fourbar.integrated_synthesis`.
     """
     from ..studies.integrated import integrated_synthesis
-    pts = validate_points(points, "points", min_poses=3)
+    pts = validate_points(points, "points", min_poses=3, distinct=True)
     size = pose_size(pts)
     if pose_tolerance is None:
         pose_tolerance = DEFAULT_POSE_TOLERANCE * size

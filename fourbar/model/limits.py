@@ -39,7 +39,7 @@ from .records import load_case_record, units_record
 from .statics import lockup_mask, static_loads
 
 __all__ = ["LIMIT_NAMES", "Limit", "LimitCheck", "check_limits", "limits_where_reached", "utilisation_from_margins",
-           "exceeds", "UTILISATION_TOL"]
+           "exceeds", "utilisation_fixed", "UTILISATION_TOL"]
 
 #: The three limits, in the order of the synthesis constraints (eqs 18, 21, 25 are torque,
 #: buckling, deflection there; here the order is the reading order below).
@@ -141,6 +141,16 @@ class LimitCheck:
                          "follower_force": self.follower_force, "crank_transverse_load": self.crank_transverse_load,
                          "locked": self.locked, "ok": self.ok, "violated": self.violated, "note": self.note,
                          "load_case": load_case_record(self.load_case), "configurations": self.configurations})
+
+
+def utilisation_fixed(u):
+    """A utilisation to 3 decimals (1.000 at an active limit), more where an excess of the limit
+    (:func:`exceeds`) would read 1.000."""
+    for digits in range(3, 12):
+        text = f"{u:.{digits}f}"
+        if not exceeds(u) or float(text) > 1.0:
+            return text
+    return text
 
 
 def limits_where_reached(pose_error, load_case):

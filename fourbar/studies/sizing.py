@@ -40,9 +40,8 @@ import numpy as np
 from .._generated import sizing as _gen
 
 from .._jsonable import jsonable
-from .._text import utilisation_fixed
 from .._validate import positive
-from ..model.limits import check_limits
+from ..model.limits import check_limits, utilisation_fixed
 from ..model.mechanism import as_fourbar, design_vector
 from ..model.records import load_case_record, mechanism_record, units_record
 from ..model.poses import displacement_matrices, moved, validate_points
