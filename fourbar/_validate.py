@@ -5,10 +5,19 @@ import numpy as np
 def array(value, name, tail=None, min_leading=None):
     """``value`` as a finite float array whose trailing shape is ``tail``.
 
-    Raises ValueError naming ``name`` for a wrong shape or non-finite entries.
+    Raises ValueError naming ``name`` for a wrong shape, non-finite entries, or text, booleans or
+    None (which numpy would turn into numbers: "3" into 3.0, True into 1.0, None into NaN).
     """
     try:
-        arr = np.asarray(value, dtype=float)
+        raw = np.asarray(value)
+    except (TypeError, ValueError) as exc:          # a ragged nesting
+        raise ValueError(f"{name} must be numeric, got {type(value).__name__}: {exc}") from None
+    if raw.dtype.kind in "USbc" or (raw.dtype.kind == "O" and any(
+            v is None or isinstance(v, (str, bytes, bool, np.bool_, complex)) for v in raw.reshape(-1))):
+        shown = repr(value) if len(repr(value)) <= 60 else repr(value)[:57] + "..."
+        raise ValueError(f"{name} must be numeric (real numbers, not text, booleans or None), got {shown}")
+    try:
+        arr = raw if raw.dtype == np.float64 else raw.astype(float)
     except (TypeError, ValueError) as exc:
         raise ValueError(f"{name} must be numeric, got {type(value).__name__}: {exc}") from None
     if tail is not None:

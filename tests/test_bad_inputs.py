@@ -6,6 +6,7 @@ values of the wrong type, shape, finiteness or range. The expected outcome is a 
 (or subclass) whose message contains the argument's name.
 """
 import math
+import re
 import warnings
 
 import numpy as np
@@ -72,9 +73,10 @@ CASES = [
     (fourbar.FourBar, dict(a0=A0, a1=A1, b0=B0, b1=B1),
      {"a0": _pt_bad(), "a1": _pt_bad() + [A0], "coupler_points": ["abc", [[1.0]], [[np.nan, 1.0]]]}),
     (fourbar.synthesize, dict(points=PTS, load_case=LC, x0=X),
-     {"points": ["abc", PTS[:, :2]], "load_case": ["lc", 3.0], "x0": ["abc", X[:5], np.full(8, np.nan)],
+     {"points": ["abc", PTS[:, :2], np.repeat(PTS[:1], 5, axis=0), PTS[[0, 1, 2, 1]]],
+      "load_case": ["lc", 3.0], "x0": ["abc", X[:5], np.full(8, np.nan)],
       "bounds": ["abc", [(0, 1)] * 3], "fixed": [{"zz": 1.0}, {"a0x": "x"}, "a0x"],
-      "method": ["nope", 3], "options": ["x"], "displacements": ["nope"], "compensate_deflection": ["yes", 1, None]}),
+      "method": ["nope", 3], "options": ["x", {"maxiter": -1}, {"bogus": 1}, {"ftol": -1.0}], "displacements": ["nope"], "compensate_deflection": ["yes", 1, None]}),
     (fourbar.sweep, dict(points=PTS, load_case=LC, values=[-1.0], x0=X),
      {"values": ["abc", [np.nan]], "coordinate": ["zz", 8, 2.5], "x0": ["abc", X[:5]], "executor": ["pool"]}),
     (fourbar.exact_dyads, dict(points=PTS[:5]), {"points": ["abc", PTS[:5, :2], PTS[:6][None]]}),
@@ -83,8 +85,8 @@ CASES = [
      {"a0": ["abc", [[np.nan, 0.0]]], "grashof": ["nope", 3], "mu_min": ["x", np.nan, -5.0],
       "mu_max": ["x", 500.0], "appendix2": ["nope"], "objective_limit": [-1.0, "x"]}),
     (fourbar.integrated_synthesis, dict(points=PTS, load_case=LC, n_starts=1),
-     {"grashof": ["nope", 3], "mu_min": ["x", np.nan], "n_starts": [0, -1, 2.5, "x"], "seed": [-1, "abc", 1.5],
-      "bounds": ["abc"], "margin": [-1.0, "x"], "displacements": ["nope"], "options": ["x", {"maxiter": "x"}],
+     {"points": [np.repeat(PTS[:1], 5, axis=0), PTS[[0, 1, 2, 3, 0]]], "grashof": ["nope", 3], "mu_min": ["x", np.nan], "n_starts": [0, -1, 2.5, "x"], "seed": [-1, "abc", 1.5],
+      "bounds": ["abc"], "margin": [-1.0, "x"], "displacements": ["nope"], "options": ["x", {"maxiter": "x"}, {"maxiter": 0}, {"maxitr": 5}],
       "compensate_deflection": ["yes", 0]}),
     (fourbar.pose_error, dict(fourbar_or_pivots=X, points=PTS),
      {"fourbar_or_pivots": ["abc", X[:5], {"a0": A0}], "points": ["abc", PTS[:, :2]], "branch": [0, 2, "x"],
@@ -178,7 +180,36 @@ def test_sweep_names_the_multistart_keywords_it_does_not_take(keyword):
         fourbar.sweep(PTS, LC, [-1.0], X, **{keyword: 2})
 
 
+def test_misspelled_solver_option_is_named_with_a_hint():
+    """scipy only warns about an SLSQP option it does not know and ignores it (a misspelled
+    maxiter runs 100 iterations); the syntheses name it."""
+    with pytest.raises(ValueError, match="unknown SLSQP option.*'maxitr': did you mean 'maxiter'"):
+        fourbar.synthesize(PTS, LC, x0=X, options={"maxitr": 5})
+
+
 def test_misspelled_keyword_lists_the_valid_ones():
     with pytest.raises(ValueError) as info:
         fourbar.sweep(PTS, LC, [-1.0], X, continuaton=True)
     assert "did you mean 'continuation'" in str(info.value) and "method" in str(info.value)
+
+
+@pytest.mark.parametrize("pts, fragment", [
+    (np.repeat(PTS[:1], 5, axis=0), "all 5 poses are the same pose: there is no motion"),
+    (PTS[[0, 1, 2, 1]], "poses 2 and 4 are the same pose"),
+    (PTS[[0, 1, 0, 1]], "poses 1 and 3 are the same pose (and 1 more pairs)"),
+])
+def test_repeated_poses_are_named(pts, fragment):
+    """A repeated pose adds no condition and poses all alike have no motion: the syntheses say
+    so (before, identical poses came back 'reached' and 'feasible')."""
+    for fn in (fourbar.synthesize, lambda p: fourbar.integrated_synthesis(p, None, n_starts=1, progress=False)):
+        with pytest.raises(ValueError, match=re.escape(fragment)):
+            fn(pts)
+
+
+@pytest.mark.parametrize("bad", ["3", True, np.bool_(True), None, 1 + 2j, ["1", 2.0]])
+def test_text_booleans_and_none_are_not_numbers(bad):
+    """numpy turns "3" into 3.0, True into 1.0 and None into NaN; an argument that is meant to be
+    a number says so instead (before, LoadCase(tau_max="3") was a load case with tau_max 3.0)."""
+    rod = fourbar.RoundRod(29e6, 0.75)
+    with pytest.raises(ValueError, match="tau_max must be numeric"):
+        fourbar.LoadCase(force=(0, -1000), tau_max=bad, delta_max=0.013, crank=rod, follower=rod)
