@@ -100,14 +100,6 @@ def _synthesize(points, drive, mu, n_starts):
     return method, mech, obj, ok, extra, time.perf_counter() - t0
 
 
-def file_units(path):
-    """The length unit named by a ``# units: ...`` comment line (first word), else ""."""
-    for line in Path(path).read_text(encoding="utf-8").splitlines():
-        if line.lstrip().lower().startswith("# units:"):
-            return line.split(":", 1)[1].replace(",", " ").replace(";", " ").split()[0]
-    return ""
-
-
 def run_problem(path, truths, n_starts):
     name = path.stem
     pf = read_poses(path)
@@ -121,7 +113,7 @@ def run_problem(path, truths, n_starts):
     fb = fourbar.FourBar(*_pivots(mech))
     pe = fourbar.pose_error(mech, pts)
     ca = fb.crank_angles(rigid_displacements(pts))
-    row = dict(name=name, n_poses=int(len(pts)), units=pf.units or file_units(path), method=method, drive_asked=drive or "any",
+    row = dict(name=name, n_poses=int(len(pts)), units=pf.units, method=method, drive_asked=drive or "any",
                mu_limits=list(mu), found=fb.grashof_type, success=ok, objective_26=obj,
                worst_pose_error=float(pe.worst), worst_rotation_deg=float(np.nanmax(np.abs(pe.rotation_error))),
                **extra,

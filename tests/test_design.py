@@ -100,6 +100,7 @@ def test_infeasible_load_case_exits_1_naming_the_limit(tmp_path, capsys):
     ("x,y\n1,2\n3,4\n5,6\n", "neither the columns"),
     ("x,y,angle\n1,2,3\n4,five,6\n7,8,9\n", "row 3, column 'y': not a number"),
     ("x,y,angle\n1,2,3\n4,,6\n7,8,9\n", "row 3: missing value"),
+    ("# units: mm\n# a comment\n\nx,y,angle\n1,2,3\n4,five,6\n7,8,9\n", "row 6, column 'y'"),  # line of the file
     ("x,y,angle\n1,2,3\n", "at least 3"),
     ("", "empty"),
 ])
@@ -217,3 +218,14 @@ def test_missed_poses_the_summaries_name_the_limits_where_the_mechanism_is():
     u = np.nanmax(des.loads.utilisation["torque"])
     assert u > 1.0 and not des.ok
     assert "torque over its limit at the configuration reached at pose" in des.summary()
+
+
+def test_csv_pose_file_names_its_unit_in_a_comment(tmp_path):
+    """``# units: mm, degrees; ...`` (the form of benchmarks/problems) gives the length unit; the
+    --units option overrides it; without either it is ""."""
+    body = "x,y,angle\n0,0,0\n40,25,-15\n85,30,-35\n120,30,-60\n"
+    (tmp_path / "a.csv").write_text("# source: mine\n# units: mm, degrees; x, y of q\n" + body)
+    (tmp_path / "b.csv").write_text(body)
+    assert read_poses(tmp_path / "a.csv").units == "mm"
+    assert read_poses(tmp_path / "a.csv", units="in").units == "in"
+    assert read_poses(tmp_path / "b.csv").units == ""

@@ -419,3 +419,23 @@ def test_sweep_bad_input(kwargs, match):
 
 def test_constraint_names_order():
     assert CONSTRAINT_NAMES[0].startswith("torque") and "21" in CONSTRAINT_NAMES[1] and "25" in CONSTRAINT_NAMES[2]
+
+
+def test_a_pose_the_mechanism_cannot_reach_is_explained_in_the_message():
+    """Where a pose cannot be reached on the mechanism's branch its distance is inf; the message
+    says why (the PoseError's note), not only "worst pose error inf"."""
+    import dataclasses
+    from fourbar.synthesis.program import _with_reach
+    from fourbar.examples import paper_example
+    ex = paper_example()
+    res = synthesize(ex.points, None, x0=ex.design_vector(), options={"maxiter": 1})
+    pe = res.pose_error
+    ok = np.ones(len(ex.points), bool)
+    ok[6] = False
+    note = "pose(s) [7] cannot be reached on branch 1: the crank does not turn far enough; their distances are inf"
+    unreachable = dataclasses.replace(pe, reachable=ok, note=note,
+                                      max_distance=np.where(ok, pe.max_distance, np.inf))
+    res.__dict__["pose_error"] = unreachable               # the cached property, as if computed so
+    assert res.worst_pose_error == np.inf and not res.reached
+    msg = _with_reach(res).message
+    assert "worst pose error inf (pose 7) (pose(s) [7] cannot be reached on branch 1" in msg, msg

@@ -11,7 +11,9 @@ Two layouts, in CSV (a header row names the columns) or JSON:
   (the load acts at q).
 
 CSV: one pose per row, a header naming the columns (any order, case-insensitive, extra columns
-ignored). JSON: a list of objects with those keys, or an object ``{"poses": [...], "units": "mm"}``.
+ignored); lines starting with ``#`` are comments, and a comment ``# units: mm`` (first word) names
+the length unit; rows are numbered by their line in the file. JSON: a list of objects with those
+keys, or an object ``{"poses": [...], "units": "mm"}``.
 Every problem raises :class:`PoseFileError` (a ValueError) naming the file, the row and the
 column.
 """
@@ -51,18 +53,30 @@ def _rows_csv(path):
         text = path.read_text(encoding="utf-8-sig")
     except UnicodeDecodeError as exc:
         raise PoseFileError(f"{path}: not a text file ({exc.reason})") from None
-    lines = [ln for ln in text.splitlines() if ln.strip() and not ln.lstrip().startswith("#")]
+    numbered = [(k + 1, ln) for k, ln in enumerate(text.splitlines()) if ln.strip()]
+    lines = [(k, ln) for k, ln in numbered if not ln.lstrip().startswith("#")]
     if not lines:
         raise PoseFileError(f"{path}: the file is empty; expected a header row "
                             f"({', '.join(XYA_COLUMNS)} or {', '.join(POINT_COLUMNS)}) and one row per pose")
-    reader = csv.reader(lines, skipinitialspace=True)
+    reader = csv.reader([ln for _, ln in lines], skipinitialspace=True)
     header = [h.strip().lower() for h in next(reader)]
-    rows = [(k + 2, dict(zip(header, (c.strip() for c in r)))) for k, r in enumerate(reader)]
+    # rows are numbered by their line in the file (comment and blank lines counted)
+    rows = [(k, dict(zip(header, (c.strip() for c in r)))) for (k, _), r in zip(lines[1:], reader)]
     for lineno, row in rows:
         if len(row) < len(header) or any(v == "" for v in row.values()):
             missing = [h for h in header if not row.get(h)]
             raise PoseFileError(f"{path}, row {lineno}: missing value(s) for {missing}")
-    return header, rows, ""
+    return header, rows, _comment_units(ln for _, ln in numbered)
+
+
+def _comment_units(lines):
+    """The length unit of a ``# units: mm, degrees; ...`` comment line (its first word), else ""."""
+    for line in lines:
+        text = line.strip().lstrip("#").strip()
+        if text.lower().startswith("units:"):
+            words = text.split(":", 1)[1].replace(",", " ").replace(";", " ").split()
+            return words[0] if words else ""
+    return ""
 
 
 def _rows_json(path):
@@ -149,7 +163,7 @@ def read_poses(path, load_at=(0.0, 0.0), arm=None, units=None):
         local = ((u - arm, v), (u, v), (u, v + arm))
         pts = points_from_xytheta(x, y, angles, degrees=True, local_points=local)
     try:
-        pts = validate_points(pts, "points", min_poses=3)
+        pts = validate_points(pts, "points", min_poses=3, distinct=True)
     except ValueError as exc:
         raise PoseFileError(f"{path}: {exc}") from None
     return PoseFile(points=pts, layout=layout, units=label, path=str(path), angles_deg=angles)

@@ -22,8 +22,10 @@ EXACT_RIGIDITY = 1e-9
 ROUNDING_RIGIDITY = 0.1
 
 
-def validate_points(points, name="points", min_poses=1):
-    """Check a pose set: shape (N, 3, 2), finite, and p, q, r not collinear in any pose.
+def validate_points(points, name="points", min_poses=1, distinct=False):
+    """Check a pose set: shape (N, 3, 2), finite, and p, q, r not collinear in any pose; with
+    ``distinct`` (the syntheses' prescribed poses) also no two poses the same (to 1e-12 of the
+    poses' extent): a repeated pose adds no condition, and poses all alike have no motion.
 
     Returns it as a float array. Raises ValueError naming ``name`` otherwise.
     """
@@ -36,6 +38,18 @@ def validate_points(points, name="points", min_poses=1):
     if bad.size:
         raise ValueError(f"{name}: p, q, r are collinear (or coincide) in pose(s) {(bad + 1).tolist()}, "
                          "so the pose matrix of eq 3 is singular; give three non-collinear coupler points")
+    if distinct and len(pts) > 1:
+        flat = pts.reshape(len(pts), 6)
+        extent = float(np.max(np.ptp(pts.reshape(-1, 2), axis=0)))
+        gap = np.abs(flat[:, None, :] - flat[None, :, :]).max(axis=-1)
+        same = [(int(i) + 1, int(j) + 1) for i, j in zip(*np.nonzero(np.triu(gap <= 1e-12 * extent, 1)))]
+        if same and len(same) == len(pts) * (len(pts) - 1) // 2:
+            raise ValueError(f"{name}: all {len(pts)} poses are the same pose: there is no motion to generate; "
+                             "give distinct poses of the coupler")
+        if same:
+            raise ValueError(f"{name}: poses {' and '.join(map(str, same[0]))} are the same pose"
+                             f"{f' (and {len(same) - 1} more pairs)' if len(same) > 1 else ''}: a repeated pose "
+                             "adds no condition; give each pose once")
     return pts
 
 

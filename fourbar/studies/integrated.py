@@ -36,6 +36,7 @@ from ..model.kinematics import GRASHOF_SHORTEST_LINK, LINK_NAMES, FourBar, trans
 from ..model.poses import choose_displacements, pose_size, validate_points
 from ..synthesis.seeds import DEGENERATE_LINK, perimeter_rank, pose_frame, ranking_objective, seed_designs
 from ..synthesis import kernels
+from ..synthesis.arguments import check_options
 from ..synthesis.objective import CONSTRAINT_NAMES
 from ..synthesis.compensation import deflection_range_note
 from ..synthesis.compensation_kernels import program_objective
@@ -142,9 +143,12 @@ def integrated_synthesis(points, load_case, grashof="crank-rocker", mu_min=40.0,
         link rocks through the poses (a double-rocker, a non-Grashof linkage, or any linkage
         driven over part of a turn): the transmission angle is limited over the motion used,
         from the first pose through the poses in order to the last, and the mechanism must not
-        pass a toggle or change circuit on the way. None: any type, the best defect-free
-        mechanism (the rocker program, which every driven crank also satisfies); the result's
-        ``grashof_type`` and ``drive`` say which.
+        pass a toggle or change circuit on the way. None: any type: the best defect-free
+        mechanism the starts find with the rocker program (which every driven crank also
+        satisfies); the result's ``grashof_type`` and ``drive`` say which. Like any multistart
+        search it may miss a better one: a search limited to one type runs a different program,
+        whose starts can end in other minima (on one 5-pose set "double-crank" found 106,802
+        against 111,042 with None, 64 starts each).
     mu_min, mu_max : float
         Transmission-angle limits (deg).
     n_starts : int
@@ -187,7 +191,7 @@ def integrated_synthesis(points, load_case, grashof="crank-rocker", mu_min=40.0,
         constraints hold and the check passes; ``reached``: the poses are reached within
         ``pose_tolerance``; a miss is stated in the message with its number.
     """
-    pts = validate_points(points, "points", min_poses=3)
+    pts = validate_points(points, "points", min_poses=3, distinct=True)
     if load_case is not None and not isinstance(load_case, LoadCase):
         raise ValueError(f"load_case must be a fourbar.LoadCase or None, got {type(load_case).__name__}")
     if not (grashof is None or (isinstance(grashof, str) and grashof in DRIVE_TYPES)):
@@ -201,15 +205,8 @@ def integrated_synthesis(points, load_case, grashof="crank-rocker", mu_min=40.0,
     margin = number(margin, "margin")
     if not 0.0 <= margin < 1.0:
         raise ValueError(f"margin must be in [0, 1), got {margin!r}")
-    if options is not None and not hasattr(options, "items"):
-        raise ValueError(f"options must be a dict of SLSQP options, got {type(options).__name__}")
+    check_options(options, "SLSQP")
     opts = {"maxiter": 300, "ftol": 1e-12, **(options or {})}
-    for key in ("maxiter",):
-        if key in opts and (isinstance(opts[key], bool) or not isinstance(opts[key], (int, np.integer))):
-            raise ValueError(f"options['{key}'] must be a whole number, got {opts[key]!r}")
-    for key in ("ftol", "eps"):
-        if key in opts:
-            number(opts[key], f"options['{key}']")
     if executor is not None and not hasattr(executor, "map"):
         raise ValueError(f"executor must have a .map method (concurrent.futures.Executor), got {type(executor).__name__}")
     tol = None if pose_tolerance is None else number(pose_tolerance, "pose_tolerance", positive=True)
@@ -392,7 +389,8 @@ def _finish(prob, x, ok, n, n_feas, objs, msg, check, pose_tolerance, displaceme
         float(np.nanmax(np.abs(perr.rotation_error)))
     reached = bool((worst if not t.compensate else loaded.worst_elastic if loaded else np.inf) <= tol)
     if not reached:
-        msg += (f"; the poses are missed: worst pose error {worst:.4g}, rotation {rot:.3g} deg, above the pose "
+        why = f" ({perr.note})" if perr is not None and perr.note and not np.isfinite(worst) else ""
+        msg += (f"; the poses are missed: worst pose error {worst:.4g}{why}, rotation {rot:.3g} deg, above the pose "
                 f"tolerance {tol:.3g}")
     with np.errstate(all="ignore"):
         fun = float(program_objective(x, t.D, prob.q, t.load_case, t.compensate)[0])

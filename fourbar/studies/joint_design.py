@@ -118,7 +118,7 @@ def _probability(p):
 
 def _check(points, load_case, pose_error_bound, allowable_stress, tolerances, probability, n_samples, seed,
            max_rounds):
-    pts = validate_points(points, "points", min_poses=2)
+    pts = validate_points(points, "points", min_poses=2, distinct=True)
     if not isinstance(load_case, LoadCase):
         raise ValueError(f"load_case must be a fourbar.LoadCase (the force, limits and moduli to design for), "
                          f"got {load_case!r}")

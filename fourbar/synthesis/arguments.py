@@ -1,5 +1,5 @@
 """Arguments of :func:`fourbar.synthesize` and :func:`fourbar.sweep` checked: coordinates, held
-coordinates, start vector, bounds (each a ValueError naming the argument)."""
+coordinates, start vector, bounds, solver options (each a ValueError naming the argument)."""
 import numpy as np
 
 from .._validate import array
@@ -58,3 +58,33 @@ def _bounds(bounds, free):
     if b.shape != (8, 2) or np.isnan(b).any() or np.any(b[:, 0] > b[:, 1]):
         raise ValueError(f"bounds must be 8 (low, high) pairs with low <= high (None = unbounded), got {b.tolist()}")
     return [tuple(b[i]) for i in free]
+
+
+#: The options of scipy's SLSQP (``scipy.optimize.show_options("minimize", "slsqp")``, scipy 1.16-1.17).
+SLSQP_OPTIONS = ("maxiter", "ftol", "eps", "disp", "iprint", "finite_diff_rel_step", "workers")
+#: Options that are iteration counts, and tolerances (numbers >= 0), in any scipy method.
+_COUNTS, _TOLERANCES = ("maxiter",), ("ftol", "gtol", "xtol", "eps", "barrier_tol", "initial_tr_radius")
+
+
+def check_options(options, method="SLSQP"):
+    """The solver ``options`` (a dict, or None) checked: an SLSQP option it does not know (scipy
+    only warns and ignores it), an iteration count that is not a whole number >= 1, a tolerance
+    that is not a finite number >= 0: a ValueError naming ``options['...']``."""
+    if options is None:
+        return
+    if not hasattr(options, "items"):
+        raise ValueError(f"options must be a dict of scipy solver options, got {type(options).__name__}")
+    if str(method).upper() == "SLSQP":
+        unknown = sorted(set(map(str, options)) - set(SLSQP_OPTIONS))
+        if unknown:
+            import difflib
+            near = {u: difflib.get_close_matches(u, SLSQP_OPTIONS, n=1) for u in unknown}
+            hint = "; ".join(f"{u!r}: did you mean {m[0]!r}?" for u, m in near.items() if m)
+            raise ValueError(f"options: unknown SLSQP option(s) {unknown}{' (' + hint + ')' if hint else ''}; "
+                             f"valid: {list(SLSQP_OPTIONS)}")
+    for key, value in options.items():
+        if key in _COUNTS and (isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < 1):
+            raise ValueError(f"options['{key}'] must be a whole number >= 1, got {value!r}")
+        if key in _TOLERANCES and (isinstance(value, (bool, str)) or not isinstance(value, (int, float, np.number))
+                                   or not np.isfinite(value) or value < 0):
+            raise ValueError(f"options['{key}'] must be a finite number >= 0, got {value!r}")

@@ -19,7 +19,7 @@ import numpy as np
 from .._validate import number, whole_number
 from ..model.elastic import LoadCase
 from ..model.poses import DISPLACEMENTS, choose_displacements, validate_points
-from .arguments import COORDINATES, _bounds, _coordinate_index, _held_coordinates, _start_vector  # noqa: F401
+from .arguments import COORDINATES, _bounds, _coordinate_index, _held_coordinates, _start_vector, check_options  # noqa: F401
 from .result import SynthesisResult
 from .scaled import (DEFAULT_POSE_TOLERANCE, DEGENERATE_LINK, FEASIBILITY_TOL, _ScaledProgram,  # noqa: F401
                      run_programs)
@@ -38,7 +38,7 @@ _DEFAULT_OPTIONS = {"SLSQP": {"maxiter": 200, "ftol": 1e-12}}
 def _prepare(points, load_case=None, x0=None, bounds=None, fixed=None, method="SLSQP", jac="exact",
             options=None, displacements="auto", compensate_deflection=False):
     """Validate :func:`synthesize`'s arguments and build the scaled program of the solve."""
-    pts = validate_points(points, "points", min_poses=2)
+    pts = validate_points(points, "points", min_poses=2, distinct=True)
     if load_case is not None and not isinstance(load_case, LoadCase):
         raise ValueError(f"load_case must be a fourbar.LoadCase or None, got {type(load_case).__name__}")
     if not isinstance(displacements, str) or displacements not in DISPLACEMENTS:
@@ -50,8 +50,7 @@ def _prepare(points, load_case=None, x0=None, bounds=None, fixed=None, method="S
         raise ValueError(f"method must be one of {sorted(_METHODS.values())}, got {method!r}")
     if load_case is not None and meth not in _CONSTRAINED:
         raise ValueError(f"method {meth!r} cannot handle constraints 18, 21, 25; use one of {sorted(_CONSTRAINED)}")
-    if options is not None and not hasattr(options, "items"):
-        raise ValueError(f"options must be a dict of scipy solver options, got {type(options).__name__}")
+    check_options(options, meth)
     held = _held_coordinates(fixed)
     x0 = _start_vector(x0)
     for i, v in held.items():
@@ -234,8 +233,9 @@ def _with_reach(res):
             f"{where}, above the pose tolerance {res.pose_tolerance:.3g}"))
     pe = res.pose_error
     where = "" if pe is None else f" (pose {int(np.argmax(pe.max_distance)) + 1})"
+    why = f" ({pe.note})" if pe is not None and pe.note and not np.isfinite(res.worst_pose_error) else ""
     return dataclasses.replace(res, message=(
-        f"{res.message}; the poses are missed: worst pose error {res.worst_pose_error:.4g}{where}, rotation "
+        f"{res.message}; the poses are missed: worst pose error {res.worst_pose_error:.4g}{where}{why}, rotation "
         f"{res.worst_rotation_error:.3g} deg, above the pose tolerance {res.pose_tolerance:.3g}"))
 
 
