@@ -439,3 +439,29 @@ def test_a_pose_the_mechanism_cannot_reach_is_explained_in_the_message():
     assert res.worst_pose_error == np.inf and not res.reached
     msg = _with_reach(res).message
     assert "worst pose error inf (pose 7) (pose(s) [7] cannot be reached on branch 1" in msg, msg
+
+
+def _coupler_poses(x, y, angles_deg, local):
+    """Poses of a coupler carrying the points ``local`` (its frame) to (x, y) at the angles given."""
+    out = []
+    for a, b, t in zip(x, y, np.radians(angles_deg)):
+        R = np.array([[np.cos(t), -np.sin(t)], [np.sin(t), np.cos(t)]])
+        out.append(np.asarray(local, float) @ R.T + (a, b))
+    return np.array(out)
+
+
+def test_default_starts_mix_exact_and_space_filling_designs():
+    """A user's 7-pose set (metres): the 8 best exact dyad pairs were all the default starts, and
+    every one slid into one degenerate design (coupler 1e-8 m, no feasible start). The starts are
+    now up to a quarter exact pairs and the rest space-filling (seeds.starting_designs, as the
+    integrated synthesis), and the default call ends feasible and non-degenerate."""
+    from fourbar.synthesis.seeds import DEGENERATE_LINK, pose_frame, seed_designs, starting_designs
+    pts = _coupler_poses([1.2, 1.35, 1.5, 1.62, 1.7, 1.74, 1.75], [0.3, 0.42, 0.5, 0.55, 0.56, 0.52, 0.45],
+                         [10, 25, 38, 50, 64, 80, 95], ((0, 0), (0.05, 0.01), (-0.01, 0.04)))
+    starts, n_exact = starting_designs(seed_designs(pts, n_space=16), 8)
+    assert len(starts) == 8 and n_exact == 2
+    res = synthesize(pts)
+    assert res.success, res.message
+    size = pose_frame(pts)[3]
+    assert min(res.unloaded.link_lengths.values()) >= DEGENERATE_LINK * size
+    assert "2 from exact dyads" in res.message

@@ -34,7 +34,8 @@ from ..model.elastic import LoadCase
 from ..model.limits import utilisation_from_margins
 from ..model.kinematics import GRASHOF_SHORTEST_LINK, LINK_NAMES, FourBar, transmission_angle_from_diagonal
 from ..model.poses import choose_displacements, pose_size, validate_points
-from ..synthesis.seeds import DEGENERATE_LINK, perimeter_rank, pose_frame, ranking_objective, seed_designs
+from ..synthesis.seeds import (DEGENERATE_LINK, perimeter_rank, pose_frame, ranking_objective, seed_designs,
+                               starting_designs)
 from ..synthesis import kernels
 from ..synthesis.arguments import check_options
 from ..synthesis.objective import CONSTRAINT_NAMES
@@ -96,15 +97,11 @@ def _frame(pts, bounds):
 def _starts(pts, D, n_starts, seed, bounds):
     """Seeded starts (:func:`fourbar.synthesis.seeds.seed_designs`): up to a quarter exact dyad
     pairs (best objective first), the rest space-filling; inside ``bounds`` when given."""
-    seeds = seed_designs(pts, n_space=2 * n_starts, seed=seed, displacements=D)
-    origin = np.array(seeds.origin)
-    exact = seeds.x[origin == "exact"][: min(n_starts, max(2, n_starts // 4))]   # a pair and its swap
-    filling = seeds.x[origin == "space-filling"][: n_starts - len(exact)]
-    X = np.concatenate([exact, filling])
+    X, n_exact = starting_designs(seed_designs(pts, n_space=2 * n_starts, seed=seed, displacements=D), n_starts)
     if bounds is not None:
         b = np.asarray(bounds, float)
         X = np.clip(X, b[:, 0], b[:, 1])
-    return X, len(exact)
+    return X, n_exact
 
 
 def _run_all(tasks, executor, progress, what):

@@ -97,10 +97,11 @@ def synthesize(points, load_case=None, x0=None, bounds=None, fixed=None, method=
     x0 : mechanism, optional
         Initial guess in any form of :func:`fourbar.model.mechanism.design_vector` (a FourBar, a
         dict a0..b1, four pivots (4, 2) or ``(a0x, a0y, a1x, a1y, b0x, b0y, b1x, b1y)``). Default:
-        the ``n_starts`` best seeds of :func:`fourbar.synthesis.seeds.seed_designs` (pairs of exact
-        Burmester dyads of 5-pose subsets, and a Latin hypercube in a box aligned with the poses'
-        principal axes; never a degenerate design), solved in lock-step; the best feasible,
-        non-degenerate answer is returned.
+        ``n_starts`` seeds of :func:`fourbar.synthesis.seeds.seed_designs` (up to a quarter pairs of
+        exact Burmester dyads of 5-pose subsets, the best first, the rest a Latin hypercube in a
+        box aligned with the poses' principal axes: :func:`fourbar.synthesis.seeds.starting_designs`,
+        as the integrated synthesis; never a degenerate design), solved in lock-step; the best
+        feasible, non-degenerate answer is returned.
     bounds : sequence of 8 (low, high) pairs, optional
         None = unbounded; the bounds of fixed coordinates are ignored.
     fixed : dict, optional
@@ -172,9 +173,9 @@ def synthesize(points, load_case=None, x0=None, bounds=None, fixed=None, method=
         return _with_reach(prog.solve())
     first = _prepare(points, load_case, np.zeros(8) + np.arange(8), bounds, fixed, method, jac, options,
                      displacements, compensate_deflection)   # validates every argument once
-    from .seeds import perimeter_rank, ranking_objective, seed_designs
+    from .seeds import perimeter_rank, ranking_objective, seed_designs, starting_designs
     seeds = seed_designs(first.pts, n_space=max(2 * n, 8), seed=seed, displacements=first.D)
-    starts = seeds.x[:n]
+    starts, n_exact = starting_designs(seeds, n)
     if first.bounds is not None:
         lo = np.full(8, -np.inf)
         hi = np.full(8, np.inf)
@@ -202,7 +203,6 @@ def synthesize(points, load_case=None, x0=None, bounds=None, fixed=None, method=
         err = round(r.worst_pose_error / size, 9) if f == 0.0 and r.success else 0.0
         return (not r.success, not reached, f, err, perimeter_rank(r.x, size) if np.all(np.isfinite(r.x)) else np.inf)
     best = min(range(len(results)), key=rank)
-    n_exact = sum(o == "exact" for o in seeds.origin[:len(starts)])
     res = results[best]
     res = dataclasses.replace(res, n_starts=len(results), message=(
         f"best of {len(results)} seeded starts ({n_exact} from exact dyads; "

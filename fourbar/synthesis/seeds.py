@@ -28,7 +28,8 @@ from ..model.poses import displacement_matrices, validate_points
 from .burmester import center_point_curve, circle_point_for, exact_dyads
 import fourbar.synthesis.kernels as kernels
 
-__all__ = ["Seeds", "seed_designs", "pose_frame", "latin_hypercube", "ranking_objective", "perimeter_rank",
+__all__ = ["Seeds", "seed_designs", "starting_designs", "pose_frame", "latin_hypercube", "ranking_objective",
+           "perimeter_rank",
            "BOX_FACTOR", "DEGENERATE_LINK", "EXACT_OBJECTIVE"]
 
 #: Half-width of the start box, in multiples of the poses' largest half-extent along a principal axis.
@@ -123,6 +124,18 @@ def _exact_dyads(pts, centre, axes, spread, size):
     pairs = [np.concatenate([c[0], c[1], f[0], f[1]]) for i, c in enumerate(far) for j, f in enumerate(far)
              if i != j]
     return np.array(pairs).reshape(-1, 8)
+
+
+def starting_designs(seeds, n_starts):
+    """The starts of a multistart of ``n_starts`` from ``seeds`` (:func:`seed_designs`): up to a
+    quarter exact dyad pairs (at least two: a pair and its swap; best objective first), the rest
+    space-filling, so that the starts are not all neighbours of one exact solution (on a 7-pose set
+    the 8 best exact pairs all slid into one degenerate design). Returns (starts (M, 8), how many
+    are exact), M <= n_starts."""
+    origin = np.array(seeds.origin)
+    exact = seeds.x[origin == "exact"][: min(n_starts, max(2, n_starts // 4))]
+    filling = seeds.x[origin == "space-filling"][: n_starts - len(exact)]
+    return np.concatenate([exact, filling]), len(exact)
 
 
 def ranking_objective(f, size):
