@@ -1,7 +1,8 @@
-"""Text of results, shared by every layer (foundation): pose lists and utilisation numbers."""
+"""Text of results, shared by every layer (foundation): pose lists (utilisation numbers:
+:mod:`fourbar.model.limits`, which knows when a limit is exceeded)."""
 import numpy as np
 
-__all__ = ["format_poses", "utilisation_number"]
+__all__ = ["format_poses"]
 
 
 def format_poses(idx):
@@ -18,12 +19,3 @@ def format_poses(idx):
         if k is not None:
             start = prev = k
     return ("pose " if len(nums) == 1 else "poses ") + ", ".join(runs)
-
-
-def utilisation_number(u):
-    """A utilisation to 3 significant digits, more where that would round an excess to 1."""
-    for digits in range(3, 10):
-        text = f"{u:.{digits}g}"
-        if u <= 1.0 or float(text) > 1.0:
-            return text
-    return text

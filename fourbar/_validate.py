@@ -12,8 +12,8 @@ def array(value, name, tail=None, min_leading=None):
         raw = np.asarray(value)
     except (TypeError, ValueError) as exc:          # a ragged nesting
         raise ValueError(f"{name} must be numeric, got {type(value).__name__}: {exc}") from None
-    if raw.dtype.kind in "USbc" or (raw.dtype.kind == "O" and any(
-            v is None or isinstance(v, (str, bytes, bool, np.bool_, complex)) for v in raw.reshape(-1))):
+    if raw.dtype.kind in "USbc" or (raw.dtype.kind == "O" and any(_not_a_number(v) for v in raw.reshape(-1))) \
+            or (isinstance(value, (list, tuple)) and _holds_non_number(value)):
         shown = repr(value) if len(repr(value)) <= 60 else repr(value)[:57] + "..."
         raise ValueError(f"{name} must be numeric (real numbers, not text, booleans or None), got {shown}")
     try:
@@ -34,6 +34,20 @@ def array(value, name, tail=None, min_leading=None):
         bad = np.argwhere(~np.isfinite(arr))[:3].tolist()
         raise ValueError(f"{name} must be finite; non-finite entries at indices {bad}")
     return arr
+
+
+def _not_a_number(v):
+    """Text, a boolean, None or a complex number: what numpy would turn into a float, or NaN."""
+    return v is None or isinstance(v, (str, bytes, bool, np.bool_, complex, np.complexfloating))
+
+
+def _holds_non_number(seq, depth=0):
+    """Whether a nested list/tuple holds `_not_a_number` entries (numpy turns [True, 2.0] into
+    [1.0, 2.0] with a float dtype, so the dtype alone does not show them)."""
+    for v in seq:
+        if _not_a_number(v) or (depth < 6 and isinstance(v, (list, tuple)) and _holds_non_number(v, depth + 1)):
+            return True
+    return False
 
 
 def positive(value, name, allow_array=True):
@@ -85,8 +99,9 @@ def choice(value, name, options):
 
 
 def number(value, name, positive=False):
-    """``value`` as a finite float (and > 0 with ``positive``), else a ValueError naming ``name``."""
-    if isinstance(value, bool):
+    """``value`` as a finite float (and > 0 with ``positive``), else a ValueError naming ``name``
+    (text, booleans and None refused: float("40") and float(True) would pass)."""
+    if _not_a_number(value):
         raise ValueError(f"{name} must be a number, got {value!r}")
     try:
         v = float(value)

@@ -196,7 +196,7 @@ def test_misspelled_keyword_lists_the_valid_ones():
 @pytest.mark.parametrize("pts, fragment", [
     (np.repeat(PTS[:1], 5, axis=0), "all 5 poses are the same pose: there is no motion"),
     (PTS[[0, 1, 2, 1]], "poses 2 and 4 are the same pose"),
-    (PTS[[0, 1, 0, 1]], "poses 1 and 3 are the same pose (and 1 more pairs)"),
+    (PTS[[0, 1, 0, 1]], "poses 1 and 3 are the same pose (and 1 more pair)"),
 ])
 def test_repeated_poses_are_named(pts, fragment):
     """A repeated pose adds no condition and poses all alike have no motion: the syntheses say

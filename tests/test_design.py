@@ -191,14 +191,40 @@ def test_size_sections_bad_options_exit_2(tmp_path, capsys, args, fragment):
     assert fragment in capsys.readouterr().err
 
 
+def _torque_by_virtual_work(x, coupler, theta, force):
+    """|T| at crank angles theta of the mechanism x carrying the coupler points ``coupler`` (pose 1's
+    p, q, r), the force at q: T = -F . dq/dtheta (virtual work, central differences) on an
+    independent position analysis (circle intersection on pose 1's branch): nothing from the
+    package."""
+    a0, a1, b0, b1 = np.asarray(x, float).reshape(4, 2)
+    r, c, f = np.linalg.norm(a1 - a0), np.linalg.norm(b1 - a1), np.linalg.norm(b1 - b0)
+    cross = lambda u, v: u[..., 0] * v[..., 1] - u[..., 1] * v[..., 0]  # noqa: E731
+    sign = np.sign(cross(b0 - a1, b1 - a1))
+    e0 = (b1 - a1) / c
+    q_local = np.array([(coupler[1] - a1) @ e0, cross(e0, coupler[1] - a1)])
+
+    def q_at(th):
+        A1 = a0 + r * np.stack([np.cos(th), np.sin(th)], -1)
+        d = b0 - A1
+        L = np.linalg.norm(d, axis=-1)
+        along = (c * c - f * f + L * L) / (2 * L)
+        u = d / L[:, None]
+        B1 = A1 + along[:, None] * u + (sign * np.sqrt(c * c - along ** 2))[:, None] * np.stack([-u[:, 1], u[:, 0]], -1)
+        e = (B1 - A1) / c
+        return A1 + q_local[0] * e + q_local[1] * np.stack([-e[:, 1], e[:, 0]], -1)
+    h = 1e-6
+    dq = (q_at(theta + h) - q_at(theta - h)) / (2 * h)
+    return np.abs(dq @ np.asarray(force, float))
+
+
 def test_missed_poses_the_summaries_name_the_limits_where_the_mechanism_is():
     """A torque limit the exact mechanism cannot meet: the syntheses hold eq 18 at their synthesis
     configurations (feasible) and miss the poses; at the configurations the mechanism reaches the
-    torque differs. The summaries say so, with the utilisation design_loads reports (the per-pose
-    table): synthesize ends with eq 18 active (u = 1 within round-off: it holds), the integrated
-    synthesis over the limit; the design's verdict names the excess."""
-    from fourbar._text import utilisation_number
-    from fourbar.studies.loads import design_loads
+    torque differs. The summaries give the utilisation there, checked by virtual work on an
+    independent position analysis at the reached crank angles: synthesize ends with eq 18 active
+    there (u = 1 within round-off: it holds), the integrated synthesis over the limit; the design's
+    verdict names the excess."""
+    from fourbar.model.limits import utilisation_number
     pts = _planted_points()
     lc = fourbar.LoadCase(force=(0, -500), tau_max=5e3, delta_max=0.5, crank=fourbar.RoundRod(2e5, 12),
                           follower=fourbar.RoundRod(2e5, 8))
@@ -206,13 +232,14 @@ def test_missed_poses_the_summaries_name_the_limits_where_the_mechanism_is():
     for res in (fourbar.synthesize(pts, lc),
                 fourbar.integrated_synthesis(pts, lc, grashof=None, mu_min=20, mu_max=160, n_starts=8, progress=False)):
         assert res.success and not res.reached
-        u = np.nanmax(design_loads(res.x, pts, lc).utilisation["torque"])
+        pe = res.pose_error
+        u = np.max(_torque_by_virtual_work(res.x, pts[0], pe.theta, lc.force)) / lc.tau_max
         text = res.summary()
-        if u > 1 + 1e-8:
+        if u > 1 + 1e-6:
             assert f"over its limit: torque utilisation {utilisation_number(u)}" in text, text
-        else:
+        else:                            # at most 1 to the virtual work's accuracy: held (an active limit)
             assert "every limit holds" in text and "EXCEEDED" not in text, text
-        seen.add(u > 1 + 1e-8)
+        seen.add(u > 1 + 1e-6)
     assert seen == {True, False}
     des = fourbar.design.make_design(pts, lc, mu_min=20, mu_max=160, n_starts=8, units="mm")
     u = np.nanmax(des.loads.utilisation["torque"])
@@ -229,3 +256,17 @@ def test_csv_pose_file_names_its_unit_in_a_comment(tmp_path):
     assert read_poses(tmp_path / "a.csv").units == "mm"
     assert read_poses(tmp_path / "a.csv", units="in").units == "in"
     assert read_poses(tmp_path / "b.csv").units == ""
+
+
+def test_pose_file_errors_name_rows_of_the_file(tmp_path):
+    """A repeated pose is named by pose and by row (its line in the file, comments counted);
+    JSON true is not a number (float(True) would read 1.0)."""
+    src = tmp_path / "dup.csv"
+    src.write_text("# units: mm\n# c\nx,y,angle\n0,0,0\n40,25,-15\n85,30,-35\n40,25,-15\n")
+    with pytest.raises(PoseFileError, match=r"poses 2 and 4 \(rows 5 and 7\) are the same pose"):
+        read_poses(src)
+    js = tmp_path / "b.json"
+    js.write_text(json.dumps([{"x": 0, "y": 0, "angle": 0}, {"x": 1, "y": True, "angle": 10},
+                              {"x": 2, "y": 1, "angle": 20}]))
+    with pytest.raises(PoseFileError, match=r"pose 2, column 'y': not a number: True"):
+        read_poses(js)

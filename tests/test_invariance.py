@@ -232,7 +232,7 @@ def test_seeded_starts_move_with_the_problem(k, theta, c):
     """The default starts (exact dyad pairs and the Latin hypercube in the poses' principal-axes
     box) are the moved starts of the unmoved problem, with objective 26 times s^4: the starts,
     not only the best design, are frame- and unit-free."""
-    from fourbar.synthesis.seeds import seed_designs
+    from fourbar.synthesis.seeds import seed_designs, starting_designs
     s, R = 10.0 ** k, _rot(theta)
     c = s * c                      # see shifts
     for pts in (PLANTED, PLANTED4, EX.points):
@@ -245,3 +245,10 @@ def test_seeded_starts_move_with_the_problem(k, theta, c):
         assert gap.max() < RTOL * _size(pts)
         np.testing.assert_allclose(np.sort(got.objective) / s ** 4, np.sort(ref.objective), rtol=1e-6,
                                    atol=1e-12 * _size(pts) ** 4)
+        # and the starts a multistart takes from them (the first exact pairs, the first of the
+        # Latin hypercube) are the moved starts, in the same order
+        for n in (8, 64):
+            want, k_ref = starting_designs(ref, n)
+            have, k_got = starting_designs(got, n)
+            assert k_got == k_ref and len(have) == len(want)
+            np.testing.assert_allclose(back(have, s, R, c), want, rtol=0, atol=RTOL * _size(pts))

@@ -132,8 +132,9 @@ def test_link_lengths_squared_match_the_mechanism_and_their_jacobian():
 def test_problems_whose_least_volume_collapsed_a_link(name):
     """These once raised (a zero-length crank or follower from as_fourbar): now a result, either a
     failure that says why or a design whose links are all at least DEGENERATE_LINK x the pose size.
-    Their synthesized starts miss the poses: the default bound is DEFAULT_POSE_TOLERANCE x the pose
-    size, and the message names the start's miss."""
+    The default bound is DEFAULT_POSE_TOLERANCE x the pose size. Where the synthesized start misses
+    the poses the message names the start's miss; where it reaches them (Norton's, since the
+    default starts mix exact and space-filling designs) it is the design, and no miss is claimed."""
     pts = read_poses(f"benchmarks/problems/{name}").points
     size = np.ptp(pts.reshape(-1, 2), 0).max()
     lc = fourbar.LoadCase(force=[0, -100.0], tau_max=100 * size, delta_max=0.01 * size,
@@ -142,7 +143,10 @@ def test_problems_whose_least_volume_collapsed_a_link(name):
     ps = fourbar.model.poses.pose_size(pts)
     assert jd.pose_error_bound == pytest.approx(DEFAULT_POSE_TOLERANCE * ps, rel=1e-12)
     e0 = fourbar.pose_error(fourbar.synthesize(pts, lc).x, pts).worst
-    assert e0 > jd.pose_error_bound and f"missed the poses by {e0:.4g}" in jd.message
+    if e0 > jd.pose_error_bound:
+        assert f"missed the poses by {e0:.4g}" in jd.message
+    else:
+        assert jd.success and "missed the poses" not in jd.message and jd.worst_pose_error <= jd.pose_error_bound
     lengths = np.sqrt(jp.link_lengths_squared(jd.mechanism)[0])
     if jd.success:
         assert np.all(lengths >= DEGENERATE_LINK * ps) and jd.worst_pose_error <= jd.pose_error_bound

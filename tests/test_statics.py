@@ -201,10 +201,11 @@ def test_an_active_limit_within_the_solvers_tolerance_holds(excess, exceeded):
     """The syntheses accept margins 1 - u^2 >= -1e-8, so an active torque limit may end at
     u = 1 + 5e-9: the limit check counts it as held (UTILISATION_TOL), a real excess not."""
     from fourbar.model.limits import UTILISATION_TOL, check_limits
+    from fourbar.synthesis.scaled import FEASIBILITY_TOL
     ex, a0, a1, b0, b1, q = _paper_pose()
     s = static_loads(a0, a1, b0, b1, q, ex.load_case.force)
     lc2 = ex.load_case.replace(tau_max=abs(float(s.torque)) / (1 + excess), delta_max=1.0)
     chk = check_limits(a0, a1[None], b0, b1[None], q[None], lc2)
     margin = 1 - chk.torque.utilisation[0] ** 2            # the solvers' margin of eq 18
-    assert (margin >= -1e-8) == (not exceeded) and UTILISATION_TOL == 1e-8
+    assert (margin >= -FEASIBILITY_TOL) == (not exceeded) and UTILISATION_TOL == FEASIBILITY_TOL
     assert chk.ok is (not exceeded) and chk.torque.exceeded_poses == ([1] if exceeded else [])

@@ -12,9 +12,8 @@ from dataclasses import dataclass, field
 import numpy as np
 
 from .._jsonable import jsonable
-from .._text import utilisation_number
 from .._validate import number
-from ..model.limits import exceeds, utilisation_fixed
+from ..model.limits import exceeds, utilisation_fixed, utilisation_number
 from ..model.records import load_case_from_record, load_case_record
 from ..model.mechanism import PIVOTS, as_fourbar
 from ..model.poses import pose_size, validate_points
@@ -113,6 +112,8 @@ class Design:
                 if over:
                     fails.append(f"{name} over its limit at the configuration reached at pose {j + 1} "
                                  f"(utilisation {utilisation_number(util[j])})")
+        if not self.ok and not fails and self.loads is not None and self.loads.note:
+            fails.append(self.loads.note)              # e.g. a pose where the mechanism locks up
         verdict = "meets everything" if self.ok else "does NOT meet everything: " + "; ".join(fails)
         lines.append(f"verdict: {verdict}; synthesis: {self.message}")
         return "\n".join(lines)

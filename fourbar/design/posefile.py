@@ -19,6 +19,7 @@ column.
 """
 import csv
 import json
+import re
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -66,7 +67,7 @@ def _rows_csv(path):
         if len(row) < len(header) or any(v == "" for v in row.values()):
             missing = [h for h in header if not row.get(h)]
             raise PoseFileError(f"{path}, row {lineno}: missing value(s) for {missing}")
-    return header, rows, _comment_units(ln for _, ln in numbered)
+    return header, rows, _comment_units(ln for _, ln in numbered if ln.lstrip().startswith("#"))
 
 
 def _comment_units(lines):
@@ -100,6 +101,8 @@ def _rows_json(path):
 
 def _number(path, lineno, col, value, unit_row="row"):
     try:
+        if isinstance(value, bool):             # JSON true/false: float() would read 1.0 and 0.0
+            raise TypeError
         v = float(value)
     except (TypeError, ValueError):
         raise PoseFileError(f"{path}, {unit_row} {lineno}, column '{col}': not a number: {value!r}") from None
@@ -165,5 +168,8 @@ def read_poses(path, load_at=(0.0, 0.0), arm=None, units=None):
     try:
         pts = validate_points(pts, "points", min_poses=3, distinct=True)
     except ValueError as exc:
-        raise PoseFileError(f"{path}: {exc}") from None
+        # poses are counted in file order; say on which rows of the file they are
+        text = re.sub(r"poses (\d+) and (\d+)", lambda m: m.group(0) + f" ({row_word}s " + " and ".join(
+            str(rows[int(k) - 1][0]) for k in m.groups()) + ")", str(exc), count=1)
+        raise PoseFileError(f"{path}: {text}") from None
     return PoseFile(points=pts, layout=layout, units=label, path=str(path), angles_deg=angles)

@@ -79,14 +79,20 @@ def critical_load(E, I, A, L, yield_strength=None):
     pe = euler_critical_load(E, I, L)
     if yield_strength is None:
         return pe
-    pj = johnson_critical_load(E, I, A, L, yield_strength)
-    return _scalar(np.where(_johnson_applies(E, I, A, L, yield_strength), pj, pe))
+    args = (positive(E, "E"), positive(I, "I"), positive(A, "A"), positive(L, "L"),
+            positive(yield_strength, "yield_strength"))
+    with np.errstate(all="ignore"):      # Johnson's load only where it applies (it may overflow elsewhere)
+        pj = _gen.johnson_critical_load(*args)
+        load = np.where(_johnson_applies(E, I, A, L, yield_strength), pj, pe)
+    return _scalar(finite_result(load, "the buckling load (Euler, eq 19, or Johnson's)",
+                                 lambda: "E = {}, I = {}, A = {}, L = {}, yield_strength = {}".format(*args)))
 
 
 def _johnson_applies(E, I, A, L, yield_strength):
     """True where the column is shorter than Johnson's limit: ``L / sqrt(I/A) < pi sqrt(2 E / sigma_y)``
     (unchecked inputs: used inside the solvers' loops too)."""
-    return np.asarray(L) / np.sqrt(np.asarray(I) / np.asarray(A)) < _gen.johnson_slenderness_limit(E, yield_strength)
+    with np.errstate(all="ignore"):
+        return np.asarray(L) / np.sqrt(np.asarray(I) / np.asarray(A)) < _gen.johnson_slenderness_limit(E, yield_strength)
 
 
 def _checked(formula, args, what, inputs):

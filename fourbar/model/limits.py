@@ -39,7 +39,7 @@ from .records import load_case_record, units_record
 from .statics import lockup_mask, static_loads
 
 __all__ = ["LIMIT_NAMES", "Limit", "LimitCheck", "check_limits", "limits_where_reached", "utilisation_from_margins",
-           "exceeds", "utilisation_fixed", "UTILISATION_TOL"]
+           "exceeds", "utilisation_fixed", "utilisation_number", "UTILISATION_TOL", "MARGIN_TOL"]
 
 #: The three limits, in the order of the synthesis constraints (eqs 18, 21, 25 are torque,
 #: buckling, deflection there; here the order is the reading order below).
@@ -48,9 +48,11 @@ LIMIT_NAMES = ("torque", "deflection", "buckling")
 LIMIT_SYMBOLS = {"torque": ("|T|", "tau_max", "torque"), "deflection": ("delta", "delta_max", "length"),
                  "buckling": ("R_b", "P_cr", "force")}
 _MARGIN_COLUMN = {"torque": 0, "buckling": 1, "deflection": 2}     # columns of the solver's margins
-#: A utilisation above 1 + UTILISATION_TOL exceeds its limit (module notes: the syntheses' margin
-#: tolerance, 1e-8, allows u up to sqrt(1 + 1e-8) for torque and deflection, 1 + 1e-8 for buckling).
-UTILISATION_TOL = 1e-8
+#: The syntheses accept a margin down to -MARGIN_TOL (their ``FEASIBILITY_TOL``, taken from here).
+MARGIN_TOL = 1e-8
+#: A utilisation above 1 + UTILISATION_TOL exceeds its limit (module notes: the margin tolerance
+#: allows u up to sqrt(1 + MARGIN_TOL) for torque and deflection, 1 + MARGIN_TOL for buckling).
+UTILISATION_TOL = MARGIN_TOL
 
 
 def exceeds(u):
@@ -120,7 +122,8 @@ class LimitCheck:
 
     @property
     def ok(self):
-        """Every limit holds (utilisation <= 1, :func:`exceeds`) at every evaluated pose, and no pose locks up."""
+        """No limit exceeded (:func:`exceeds`: utilisation above 1 + UTILISATION_TOL) at an evaluated
+        pose, and no pose locks up."""
         return not self.locked.any() and not any(lim.exceeded_poses for lim in self.limits)
 
     @property
@@ -143,6 +146,16 @@ class LimitCheck:
                          "load_case": load_case_record(self.load_case), "configurations": self.configurations})
 
 
+def utilisation_number(u):
+    """A utilisation to 3 significant digits, more where an excess of the limit (:func:`exceeds`)
+    would read 1."""
+    for digits in range(3, 12):
+        text = f"{u:.{digits}g}"
+        if not exceeds(u) or float(text) > 1.0:
+            return text
+    return text
+
+
 def utilisation_fixed(u):
     """A utilisation to 3 decimals (1.000 at an active limit), more where an excess of the limit
     (:func:`exceeds`) would read 1.000."""
@@ -162,7 +175,9 @@ def limits_where_reached(pose_error, load_case):
     from .mechanism import as_fourbar
     fb = as_fourbar(pose_error.mechanism, pose_error.prescribed)
     asm = fb.assemble(pose_error.theta, branch=pose_error.branch, check=False)
-    return check_limits(fb.a0, asm.a1, fb.b0, asm.b1, np.asarray(asm.points)[:, 1], load_case,
+    # the load at the q the mechanism's own coupler reaches (``pose_error.points``: for a
+    # compensated design the unloaded coupler's points, not the first prescribed pose's)
+    return check_limits(fb.a0, asm.a1, fb.b0, asm.b1, np.asarray(pose_error.points)[:, 1], load_case,
                         evaluate=np.asarray(pose_error.reachable, bool))
 
 

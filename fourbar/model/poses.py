@@ -39,17 +39,17 @@ def validate_points(points, name="points", min_poses=1, distinct=False):
         raise ValueError(f"{name}: p, q, r are collinear (or coincide) in pose(s) {(bad + 1).tolist()}, "
                          "so the pose matrix of eq 3 is singular; give three non-collinear coupler points")
     if distinct and len(pts) > 1:
-        flat = pts.reshape(len(pts), 6)
-        extent = float(np.max(np.ptp(pts.reshape(-1, 2), axis=0)))
-        gap = np.abs(flat[:, None, :] - flat[None, :, :]).max(axis=-1)
-        same = [(int(i) + 1, int(j) + 1) for i, j in zip(*np.nonzero(np.triu(gap <= 1e-12 * extent, 1)))]
+        # the largest distance between corresponding points of two poses, against the poses' size
+        gap = np.linalg.norm(pts[:, None] - pts[None, :], axis=-1).max(axis=-1)
+        same = [(int(i) + 1, int(j) + 1) for i, j in zip(*np.nonzero(np.triu(gap <= 1e-12 * pose_size(pts), 1)))]
         if same and len(same) == len(pts) * (len(pts) - 1) // 2:
             raise ValueError(f"{name}: all {len(pts)} poses are the same pose: there is no motion to generate; "
                              "give distinct poses of the coupler")
         if same:
-            raise ValueError(f"{name}: poses {' and '.join(map(str, same[0]))} are the same pose"
-                             f"{f' (and {len(same) - 1} more pairs)' if len(same) > 1 else ''}: a repeated pose "
-                             "adds no condition; give each pose once")
+            more = len(same) - 1
+            also = "" if not more else f" (and {more} more pair{'s' if more > 1 else ''})"
+            raise ValueError(f"{name}: poses {' and '.join(map(str, same[0]))} are the same pose{also}: a repeated "
+                             "pose adds no condition; give each pose once")
     return pts
 
 

@@ -34,8 +34,7 @@ from ..model.elastic import LoadCase
 from ..model.limits import utilisation_from_margins
 from ..model.kinematics import GRASHOF_SHORTEST_LINK, LINK_NAMES, FourBar, transmission_angle_from_diagonal
 from ..model.poses import choose_displacements, pose_size, validate_points
-from ..synthesis.seeds import (DEGENERATE_LINK, perimeter_rank, pose_frame, ranking_objective, seed_designs,
-                               starting_designs)
+from ..synthesis.seeds import DEGENERATE_LINK, pose_frame, rank_key, seed_designs, starting_designs
 from ..synthesis import kernels
 from ..synthesis.arguments import check_options
 from ..synthesis.objective import CONSTRAINT_NAMES
@@ -214,9 +213,8 @@ def integrated_synthesis(points, load_case, grashof="crank-rocker", mu_min=40.0,
     tasks = [Task(pts, D, load_case, x0, zbounds, program, (mu_min, mu_max), margin, length, bool(order), opts,
                   centre=centre, rotation=rotation, compensate=compensate) for x0 in starts]
     runs = _run_all(tasks, executor, progress, f"integrated synthesis ({program})")
-    feasible = sorted((k for k, r in enumerate(runs) if r.feasible),   # exact solutions tie (ranking_objective):
-                      key=lambda k: (ranking_objective(runs[k].objective, length),  # the more compact first
-                                     perimeter_rank(runs[k].x, length)))
+    feasible = sorted((k for k, r in enumerate(runs) if r.feasible),   # exact solutions tie: the more compact
+                      key=lambda k: rank_key(runs[k].objective, runs[k].x, length))      # first (rank_key)
     objs = np.array([runs[k].objective for k in feasible])
     fallback, by = _fallback(runs, tasks)
     msg = (f"{len(feasible)} of {len(runs)} starts feasible ({n_exact} seeded from exact dyads)" if feasible else

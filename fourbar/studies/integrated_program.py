@@ -40,6 +40,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from .._generated import kinematic_constraints as _gk
+from ..model.limits import MARGIN_TOL
 from ..model.poses import d_entries
 from ..synthesis import kernels, lockstep
 import fourbar.synthesis.compensation_kernels as compensation_kernels
@@ -48,7 +49,7 @@ from .integrated_stops import (LINE_SEARCH_FAILURES, LINE_SEARCH_TRIALS, STALL_I
                                STALL_VIOLATION, _quiet, _Stall)
 
 #: A start is feasible when every margin is >= -FEASIBILITY_TOL.
-FEASIBILITY_TOL = 1e-8
+FEASIBILITY_TOL = MARGIN_TOL
 #: The transmission-angle constraints hold this far (deg) inside [mu_min, mu_max].
 MU_MARGIN = 1e-6
 #: Grashof type -> generated (margins, Jacobian) of its six inequalities.

@@ -25,7 +25,8 @@ class IntegratedResult:
     ``n_starts``, ``n_feasible``; ``grashof_type``, ``transmission_angle_range`` (deg, full
     rotation), ``branch_defect``, ``order_defect``: from :class:`fourbar.kinematics.FourBar`,
     not from the constraints; ``pose_error``: :class:`PoseError`; ``message``; ``start_objectives``:
-    eq 26 of every feasible start (sorted). ``compensated``: the deflection-compensated program
+    eq 26 of every feasible start, in ranking order (:func:`fourbar.synthesis.seeds.rank_key`: by
+    objective, exact solutions tied, the more compact first). ``compensated``: the deflection-compensated program
     (``compensate_deflection=True``: ``objective`` is the compensated one, ``pose_error`` the
     unloaded mechanism's, :func:`fourbar.synthesis.compensation.unloaded_mechanism`);
     ``loaded_pose_error`` (with a load case): the coupler deflected by eqs 4-8 at refitted crank

@@ -76,7 +76,7 @@ import numpy as np
 from .._progress import progress_bar
 from .._validate import number, positive, whole_number
 from ..model.elastic import LoadCase
-from ..model.limits import check_limits
+from ..model.limits import check_limits, exceeds
 from ..model.mechanism import as_fourbar, design_vector
 from ..model.poses import choose_displacements, displacement_matrices, moved, pose_size, validate_points
 from ..model.reach import pose_error
@@ -173,7 +173,8 @@ def _assess(prog, res, text, S, z, bound, start=None):
             a = np.abs(u[:, k])
             w = int(np.nanargmax(a))
             limits[name] = {"value": float(a[w] * prog.sa), "limit": prog.sa, "utilisation": float(a[w]), "pose": w + 1}
-    bad = [n for n, v in limits.items() if not v["utilisation"] <= 1.0] + list(check.violated)
+    bad = [n for n, v in limits.items() if exceeds(v["utilisation"]) or not np.isfinite(v["utilisation"])] \
+        + list(check.violated)
     if check.locked.any() or bad:
         msg.append("limits exceeded: " + ", ".join(f"{n} {limits[n]['utilisation']:.4g} (pose {limits[n]['pose']})"
                                                    for n in dict.fromkeys(bad)) + (" lock-up" if check.locked.any()

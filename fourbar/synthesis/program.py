@@ -160,8 +160,9 @@ def synthesize(points, load_case=None, x0=None, bounds=None, fixed=None, method=
     Raises
     ------
     ValueError
-        For bad input (fewer than 2 poses, non-finite or collinear points, wrong x0 shape, bad
-        bounds, fixed, method, jac or displacements), naming the argument.
+        For bad input (fewer than 2 poses, non-finite or collinear points, a repeated pose, wrong
+        x0 shape, bad bounds, fixed, method, jac, options or displacements; numbers given as text,
+        booleans or None), naming the argument.
     """
     tol = _pose_tolerance(pose_tolerance)
     n = whole_number(n_starts, "n_starts", 1)
@@ -173,7 +174,7 @@ def synthesize(points, load_case=None, x0=None, bounds=None, fixed=None, method=
         return _with_reach(prog.solve())
     first = _prepare(points, load_case, np.zeros(8) + np.arange(8), bounds, fixed, method, jac, options,
                      displacements, compensate_deflection)   # validates every argument once
-    from .seeds import perimeter_rank, ranking_objective, seed_designs, starting_designs
+    from .seeds import rank_key, seed_designs, starting_designs
     seeds = seed_designs(first.pts, n_space=max(2 * n, 8), seed=seed, displacements=first.D)
     starts, n_exact = starting_designs(seeds, n)
     if first.bounds is not None:
@@ -199,9 +200,7 @@ def synthesize(points, load_case=None, x0=None, bounds=None, fixed=None, method=
         reached = r.success and r.reached
         if r.compensated:
             return (not r.success, not reached, r.worst_loaded_pose_error)
-        f = ranking_objective(r.fun, size)
-        err = round(r.worst_pose_error / size, 9) if f == 0.0 and r.success else 0.0
-        return (not r.success, not reached, f, err, perimeter_rank(r.x, size) if np.all(np.isfinite(r.x)) else np.inf)
+        return (not r.success, not reached, *rank_key(r.fun, r.x, size, r.worst_pose_error if r.success else None))
     best = min(range(len(results)), key=rank)
     res = results[best]
     res = dataclasses.replace(res, n_starts=len(results), message=(

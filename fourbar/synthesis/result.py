@@ -234,12 +234,14 @@ def reached_limits_phrase(pe, load_case, reached):
     if reached or load_case is None or pe is None or pe.mechanism is None or not np.any(pe.reachable):
         return ""
     from ..model.limits import limits_where_reached
-    from .._text import utilisation_number
+    from ..model.limits import utilisation_number
     chk = limits_where_reached(pe, load_case)
-    over = [f"{lim.name} utilisation {utilisation_number(lim.max_utilisation)} (pose {lim.worst_pose})"
-            for lim in chk.limits if lim.exceeded_poses]
-    return ("; at the configurations the mechanism reaches (not the synthesis configurations, the poses being "
-            "missed) " + ("over its limit: " + ", ".join(over) if over else "every limit holds"))
+    bad = [f"{lim.name} utilisation {utilisation_number(lim.max_utilisation)} (pose {lim.worst_pose})"
+           for lim in chk.limits if lim.exceeded_poses]
+    if chk.locked.any():
+        bad.append(f"lock-up at pose(s) {(np.flatnonzero(chk.locked) + 1).tolist()}")
+    text = ("over its limit: " + ", ".join(bad) if bad else "every limit holds") + (f" ({chk.note})" if chk.note else "")
+    return "; at the configurations the mechanism reaches (not the synthesis configurations, the poses being missed) " + text
 
 
 def loaded_phrases(has_load_case, compensated, loaded_pe, worst_loaded, rigid_rotation):

@@ -10,8 +10,8 @@ import warnings
 
 import numpy as np
 
-from .._text import format_poses, utilisation_number
-from ..model.limits import check_limits, utilisation_from_margins
+from .._text import format_poses
+from ..model.limits import MARGIN_TOL, check_limits, utilisation_from_margins, utilisation_number
 from ..model.poses import moved, pose_size
 from .objective import CONSTRAINT_NAMES
 from .result import SynthesisResult
@@ -21,7 +21,7 @@ import fourbar.synthesis.lockstep as lockstep
 from .seeds import DEGENERATE_LINK      # the one threshold: a link under 1 % of the pose size is degenerate
 
 #: A result is feasible when every constraint margin is >= -FEASIBILITY_TOL.
-FEASIBILITY_TOL = 1e-8
+FEASIBILITY_TOL = MARGIN_TOL
 #: Default pose tolerance: this fraction of the poses' size (:func:`fourbar.model.poses.pose_size`).
 DEFAULT_POSE_TOLERANCE = 1e-3
 _NO_GRADIENT = {"COBYLA", "COBYQA", "Nelder-Mead", "Powell"}

@@ -28,8 +28,8 @@ from ..model.poses import displacement_matrices, validate_points
 from .burmester import center_point_curve, circle_point_for, exact_dyads
 import fourbar.synthesis.kernels as kernels
 
-__all__ = ["Seeds", "seed_designs", "starting_designs", "pose_frame", "latin_hypercube", "ranking_objective",
-           "perimeter_rank",
+__all__ = ["Seeds", "seed_designs", "starting_designs", "pose_frame", "latin_hypercube", "rank_key",
+           "ranking_objective", "perimeter_rank",
            "BOX_FACTOR", "DEGENERATE_LINK", "EXACT_OBJECTIVE"]
 
 #: Half-width of the start box, in multiples of the poses' largest half-extent along a principal axis.
@@ -145,6 +145,18 @@ def ranking_objective(f, size):
     inf where not finite; else ``f``."""
     f = float(f)
     return float("inf") if not np.isfinite(f) else 0.0 if f <= EXACT_OBJECTIVE * size ** 4 else f
+
+
+def rank_key(f, x, size, pose_error=None):
+    """The key by which the syntheses rank their answers (the smaller first): `ranking_objective`
+    (exact solutions tie at 0); among exact ones the worst pose error (``pose_error``, where
+    known) over ``size`` to 9 digits, then `perimeter_rank`; inf where x is not finite. Every part
+    is a quantity of the design itself, so the ranking is the same in any unit and frame."""
+    obj = ranking_objective(f, size)
+    err = 0.0
+    if obj == 0.0 and pose_error is not None:
+        err = round(pose_error / size, 9) if np.isfinite(pose_error) else float("inf")
+    return (obj, err, perimeter_rank(x, size) if np.all(np.isfinite(x)) else float("inf"))
 
 
 def perimeter_rank(x, size):

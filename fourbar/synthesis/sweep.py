@@ -38,11 +38,17 @@ class SweepResult:
         return {name: xs[:, 2 * k:2 * k + 2] for k, name in enumerate(("a0", "a1", "b0", "b1"))}
 
     def best(self):
-        """The successful result with the smallest objective 26 (ValueError if none succeeded)."""
+        """The successful result with the smallest objective 26, ranked as the syntheses rank
+        (:func:`fourbar.synthesis.seeds.rank_key`: exact solutions tie, the smaller pose error,
+        then the smaller perimeter; ValueError if none succeeded)."""
+        from .seeds import EXACT_OBJECTIVE, pose_frame, rank_key
         ok = np.flatnonzero(self.success)
         if not ok.size:
             raise ValueError(f"no solve of the sweep over {self.coordinate} succeeded")
-        return self.results[ok[np.argmin(self.fun[ok])]]
+        size = pose_frame(self.results[ok[0]].points)[3]
+        return self.results[min(ok, key=lambda k: rank_key(self.fun[k], self.x[k], size,
+                                                          self.results[k].worst_pose_error
+                                                          if self.fun[k] <= EXACT_OBJECTIVE * size ** 4 else None))]
 
     def to_dict(self, units=None):
         """JSON-ready: the swept coordinate and values, the loci of the successful solves (each

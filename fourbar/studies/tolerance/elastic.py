@@ -34,7 +34,7 @@ class ElasticTolerance:
     ----------
     utilisation : dict name -> (N,)
         ``value / limit`` for "torque", "deflection", "buckling" (1 = the limit, 0.8 = 80 % used,
-        > 1 exceeded), from :func:`fourbar.model.limits.check_limits` (``limits``, the full
+        exceeded above 1 + UTILISATION_TOL, :func:`fourbar.model.limits.exceeds`), from :func:`fourbar.model.limits.check_limits` (``limits``, the full
         :class:`~fourbar.model.limits.LimitCheck`).
     margins : dict name -> (N,)
         Kept for compatibility: exactly ``1 - utilisation`` (the fraction of the limit left).

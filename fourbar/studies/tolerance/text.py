@@ -8,7 +8,7 @@ import numpy as np
 
 from ..._text import format_poses  # noqa: F401  (re-exported: fourbar.tolerance.format_poses)
 
-from ...model.limits import LIMIT_SYMBOLS
+from ...model.limits import LIMIT_SYMBOLS, utilisation_number
 
 __all__ = ["UNITS_IN_LBF", "unit_labels", "format_poses", "exceeded_message", "utilisation_text"]
 
@@ -34,7 +34,7 @@ def exceeded_message(what, limit, unit="", fmt=".4g", note=""):
     sym, lim, _ = LIMIT_SYMBOLS[limit.name]
     w = limit.worst_pose - 1
     return (f"{what} at {format_poses(np.array(bad) - 1)}: {sym} {limit.value[w]:{fmt}}{unit} / {lim} "
-            f"{limit.limit[w]:{fmt}}{unit} = utilisation {limit.utilisation[w]:.3g} (pose {w + 1}{note})")
+            f"{limit.limit[w]:{fmt}}{unit} = utilisation {utilisation_number(limit.utilisation[w])} (pose {w + 1}{note})")
 
 
 def utilisation_text(u):

@@ -3,6 +3,7 @@
 import numpy as np
 
 from ...model.elastic import LoadCase
+from ...model.limits import exceeds
 from ...studies import tolerance as tol
 from .framework import (BAD_COLOUR, UTIL_FLOOR, UTIL_TOP, ToleranceApp, agg_figure, elastic_controls, esc,
                         fmt_number, load_case_from, messages_html, values_html)
@@ -73,7 +74,7 @@ def elastic_tolerance_app(mechanism, points, load_case, joint_model="revolute", 
             for rect, h in zip(bc.patches, np.nan_to_num(r.utilisation[k], nan=0.0)):
                 rect.set_height(h)
         worst = max((v for v in r.max_utilisation.values() if np.isfinite(v)), default=np.nan)
-        bad = not worst <= 1.0
+        bad = bool(exceeds(worst)) or not np.isfinite(worst)
         t_u.set_text(f"largest utilisation {fmt_number(worst, '.3g')}" + ("  EXCEEDED" if bad else " (limit 1)"))
         t_u.set_color(BAD_COLOUR if bad else "k")
         e = np.nan_to_num(r.pose_error_max, nan=0.0)
