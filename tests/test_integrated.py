@@ -317,3 +317,23 @@ def test_thread_executor_leaves_the_warning_filters_as_they_were():
         assert not [w for w in seen if issubclass(w.category, RuntimeWarning)]
         assert np.array_equal(res.x, serial.x)
     assert list(warnings.filters) == before
+
+
+def test_a_pose_the_mechanism_cannot_reach_is_explained_in_the_message(monkeypatch):
+    """Where the chosen mechanism cannot reach a pose on its branch (distance inf) the message says
+    why (the PoseError's note), not only "worst pose error inf"."""
+    import dataclasses
+    import fourbar.studies.integrated as integrated_module
+    real = integrated_module.loaded_pose_errors
+    note = "pose(s) [3] cannot be reached on branch 1: the crank does not turn far enough; their distances are inf"
+
+    def unreachable(fb, x, points, load_case, compensate):
+        pe, loaded = real(fb, x, points, load_case, compensate)
+        ok = np.ones(len(points), bool)
+        ok[2] = False
+        return dataclasses.replace(pe, reachable=ok, note=note, max_distance=np.where(ok, pe.max_distance, np.inf)), loaded
+    monkeypatch.setattr(integrated_module, "loaded_pose_errors", unreachable)
+    ex = paper_example()
+    res = integrated_synthesis(ex.points, None, n_starts=2, progress=False)
+    assert res.worst_pose_error == np.inf and not res.reached
+    assert f"worst pose error inf ({note})" in res.message, res.message
