@@ -42,8 +42,9 @@ DEDUPE = 1e-3
 MAX_SUBSETS = 6
 #: Objective 26 at or below this times size^4 is zero to round-off: an exact solution (planted
 #: problems end at 1e-29 to 1e-20 size^4, the exact solutions of 4 poses, a continuum, at about
-#: 1e-22; the paper's example's best is 0.04 size^4). Exact designs tie (`ranking_objective`):
-#: which of them has the smaller round-off would depend on the unit and the frame.
+#: 1e-22; the paper's example, not exact, at 3.6e-5 size^4 without the load, 0.19 with it and the
+#: selection conditions). Exact designs tie (`ranking_objective`): which of them has the smaller
+#: round-off would depend on the unit and the frame.
 EXACT_OBJECTIVE = 1e-16
 
 
