@@ -146,24 +146,26 @@ class LimitCheck:
                          "load_case": load_case_record(self.load_case), "configurations": self.configurations})
 
 
-def utilisation_number(u):
-    """A utilisation to 3 significant digits, more where an excess of the limit (:func:`exceeds`)
-    would read 1."""
+def _utilisation_text(u, kind):
+    """``u`` in format ``kind`` ("g" or "f") with 3 digits, more where an excess of the limit
+    (:func:`exceeds`) would read 1."""
     for digits in range(3, 12):
-        text = f"{u:.{digits}g}"
+        text = f"{u:.{digits}{kind}}"
         if not exceeds(u) or float(text) > 1.0:
             return text
     return text
+
+
+def utilisation_number(u):
+    """A utilisation to 3 significant digits, more where an excess of the limit (:func:`exceeds`)
+    would read 1."""
+    return _utilisation_text(u, "g")
 
 
 def utilisation_fixed(u):
     """A utilisation to 3 decimals (1.000 at an active limit), more where an excess of the limit
     (:func:`exceeds`) would read 1.000."""
-    for digits in range(3, 12):
-        text = f"{u:.{digits}f}"
-        if not exceeds(u) or float(text) > 1.0:
-            return text
-    return text
+    return _utilisation_text(u, "f")
 
 
 def limits_where_reached(pose_error, load_case):
