@@ -152,7 +152,10 @@ def test_a_collapsed_design_is_no_success():
                            coupler_points=pts[0])
     assert _degenerate(good, _T) == ""
     res = fourbar.integrated_synthesis(pts, None, grashof=None, mu_min=5.0, mu_max=175.0, n_starts=8, progress=False)
-    assert res.drive == DRIVES[1] and "over the motion used" in res.summary()
+    found = fourbar.FourBar(*(np.asarray(res.mechanism[k]) for k in ("a0", "a1", "b0", "b1")), coupler_points=pts[0])
+    assert res.success and _degenerate(found, _T) == "", res.message
+    # any type: the double-crank program's full turn (the planted drag link) beats the rocker's
+    assert res.grashof_type == "double-crank" and res.drive == DRIVES[0] and "over the whole turn" in res.summary()
 
 
 @pytest.mark.parametrize("n_poses", [3, 4, 5])
@@ -175,3 +178,21 @@ def test_few_poses_are_seeded_and_solved(n_poses):
         assert res.reached, res.message
     else:
         assert res.reached or f"worst pose error {res.worst_pose_error:.4g}" in res.message
+
+
+def test_any_drive_type_is_never_worse_than_one_type():
+    """``grashof=None`` runs the crank-rocker, double-crank and rocker programs from the same
+    starts and reports the best: never worse than a search limited to one type. On this 5-pose
+    set (mm) the rocker program alone, which any type used to be, ends at 117,067 with 8 starts;
+    the double-crank program finds 106,802."""
+    t = np.radians([0, -15, -35, -60, -90])
+    pts = fourbar.points_from_xytheta(np.array([0, 40, 85, 120, 150.0]), np.array([0, 25, 35, 30, 10.0]), t,
+                                      local_points=[(0, 0), (30, 0), (0, 20)])
+    kw = dict(n_starts=8, progress=False)
+    one = {g: fourbar.integrated_synthesis(pts, None, grashof=g, **kw) for g in ("crank-rocker", "double-crank", "rocker")}
+    best = min(r.objective for r in one.values() if r.success)
+    anyt = fourbar.integrated_synthesis(pts, None, grashof=None, **kw)
+    assert anyt.success, anyt.message
+    assert anyt.objective <= best < one["rocker"].objective
+    assert anyt.grashof_type == "double-crank" and anyt.drive == "full turn"
+    assert "from the double-crank program" in anyt.message and anyt.n_starts == 3 * 8

@@ -24,8 +24,9 @@ def add_parser(sub):
                    help="CSV or JSON pose file: columns x, y, angle (degrees) or px, py, qx, qy, rx, ry")
     p.add_argument("--units", default=None, help="length unit label (e.g. mm, in); default the file's, else none")
     p.add_argument("--grashof", default="any", choices=("any", "crank-rocker", "double-crank", "rocker"),
-                   help="drive type, as in fourbar.integrated_synthesis (any: one search over every type; "
-                        "the result says which type it found)")
+                   help="drive type, as in fourbar.integrated_synthesis (any: the crank-rocker, double-crank "
+                        "and rocker searches from the same starts, the best of all; the result says which "
+                        "type it found)")
     p.add_argument("--mu-min", type=float, default=40.0, help="smallest transmission angle (deg)")
     p.add_argument("--mu-max", type=float, default=140.0, help="largest transmission angle (deg)")
     p.add_argument("--starts", type=int, default=64, help="starting points of the multistart search")

@@ -61,6 +61,8 @@ def _grashof_names(grashof):
 
 #: Drive types of :func:`integrated_synthesis` (None: any type).
 DRIVE_TYPES = ("crank-rocker", "double-crank", "rocker", None)
+#: The programs a search for any drive type (``grashof=None``) runs, each from the same starts.
+ANY_TYPE_PROGRAMS = ("crank-rocker", "double-crank", "rocker")
 #: The chosen start is polished by a last SLSQP run with ``ftol=0`` when ``ftol`` (absolute, on
 #: objective 26 / L^4) is more than this fraction of its objective: an exact or near-exact problem,
 #: where the first stop leaves the design far from what the arithmetic allows (planted problems:
@@ -139,12 +141,12 @@ def integrated_synthesis(points, load_case, grashof="crank-rocker", mu_min=40.0,
         link rocks through the poses (a double-rocker, a non-Grashof linkage, or any linkage
         driven over part of a turn): the transmission angle is limited over the motion used,
         from the first pose through the poses in order to the last, and the mechanism must not
-        pass a toggle or change circuit on the way. None: any type: the best defect-free
-        mechanism the starts find with the rocker program (which every driven crank also
-        satisfies); the result's ``grashof_type`` and ``drive`` say which. Like any multistart
-        search it may miss a better one: a search limited to one type runs a different program,
-        whose starts can end in other minima (on one 5-pose set "double-crank" found 106,802
-        against 111,042 with None, 64 starts each).
+        pass a toggle or change circuit on the way. None: any type: the crank-rocker, double-crank
+        and rocker programs, each from the same starts (:data:`ANY_TYPE_PROGRAMS`; about twice
+        the time of one type in lock-step), and the best defect-free mechanism of all of them; so
+        it is never worse than a search limited to one type with the same starts. The result's
+        ``grashof_type`` and ``drive`` say what it is, its message which program found it, and
+        ``n_starts`` counts the starts of all three programs.
     mu_min, mu_max : float
         Transmission-angle limits (deg).
     n_starts : int
@@ -192,7 +194,7 @@ def integrated_synthesis(points, load_case, grashof="crank-rocker", mu_min=40.0,
         raise ValueError(f"load_case must be a fourbar.LoadCase or None, got {type(load_case).__name__}")
     if not (grashof is None or (isinstance(grashof, str) and grashof in DRIVE_TYPES)):
         raise ValueError(f"grashof must be one of {list(DRIVE_TYPES)}, got {grashof!r}")
-    program = "rocker" if grashof is None else grashof
+    programs = ANY_TYPE_PROGRAMS if grashof is None else (grashof,)
     mu_min, mu_max = number(mu_min, "mu_min"), number(mu_max, "mu_max")
     if not 0.0 <= mu_min < mu_max <= 180.0:
         raise ValueError(f"need 0 <= mu_min < mu_max <= 180 (degrees), got mu_min={mu_min!r}, mu_max={mu_max!r}")
@@ -211,14 +213,16 @@ def integrated_synthesis(points, load_case, grashof="crank-rocker", mu_min=40.0,
     centre, rotation, length, zbounds = _frame(pts, bounds)
     starts, n_exact = _starts(pts, D, n_starts, seed, bounds)
     tasks = [Task(pts, D, load_case, x0, zbounds, program, (mu_min, mu_max), margin, length, bool(order), opts,
-                  centre=centre, rotation=rotation, compensate=compensate) for x0 in starts]
-    runs = _run_all(tasks, executor, progress, f"integrated synthesis ({program})")
+                  centre=centre, rotation=rotation, compensate=compensate) for program in programs for x0 in starts]
+    runs = _run_all(tasks, executor, progress, f"integrated synthesis ({', '.join(programs)})")
     feasible = sorted((k for k, r in enumerate(runs) if r.feasible),   # exact solutions tie: the more compact
                       key=lambda k: rank_key(runs[k].objective, runs[k].x, length))      # first (rank_key)
     objs = np.array([runs[k].objective for k in feasible])
     fallback, by = _fallback(runs, tasks)
-    msg = (f"{len(feasible)} of {len(runs)} starts feasible ({n_exact} seeded from exact dyads)" if feasible else
-           f"no feasible start among {len(runs)}; reporting the start with {by}")
+    each = f"{len(starts)} for each of the programs {', '.join(programs)}" if len(programs) > 1 else ""
+    msg = (f"{len(feasible)} of {len(runs)} starts feasible ({n_exact} seeded from exact dyads{', ' * bool(each)}{each})"
+           if feasible else f"no feasible start among {len(runs)}{f' ({each})' if each else ''}; reporting the start "
+           f"with {by}")
 
     def checked(k):
         prob = Start(replace(tasks[k], signs=(runs[k].branch, runs[k].order)))
@@ -236,6 +240,8 @@ def integrated_synthesis(points, load_case, grashof="crank-rocker", mu_min=40.0,
         msg += f"; all failed the FourBar check, the best with: {', '.join(check.failed)}"
     elif feasible and rejected:
         msg += f"; the {rejected} best failed the FourBar check (e.g. an order defect of the best-fit crank angles)"
+    if each:
+        msg += f"; the reported design is from the {tasks[k].grashof} program"
     ok = runs[k].feasible
     if ok and not check.failed and opts["ftol"] > POLISH_RELATIVE * runs[k].objective / length ** 4:
         polished = run_start(polish_task(tasks[k], runs[k]))
@@ -315,7 +321,7 @@ def _verify(prob, x, grashof, tol=1e-6):
         return _Check(fb, gtype, (lo, hi), ca.branch_defect, ca.order_defect,
                       tuple(k for k, v in checks.items() if not v), drive)
     drive = DRIVES[1]
-    # a rocking input (or any type): on the mechanism's own branch, along the motion used
+    # a rocking input: on the mechanism's own branch, along the motion used
     ca = fb.crank_angles(t.D, branch=fb.branch if fb.branch != 0 else None)
     direction = prob.s_order if prob.s_order is not None else (1.0 if np.mod(np.diff(ca.theta), 2 * np.pi).sum()
                                                                 <= np.mod(-np.diff(ca.theta), 2 * np.pi).sum() else -1.0)

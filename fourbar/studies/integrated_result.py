@@ -11,7 +11,7 @@ from ..synthesis.result import loaded_phrases, reach_verdict, reached_limits_phr
 __all__ = ["DRIVES", "IntegratedResult", "loaded_pose_errors"]
 
 #: How the input link is driven: through a full turn (crank-rocker, double-crank programs), or over
-#: part of a turn from the first pose through the others to the last (rocker program, any type).
+#: part of a turn from the first pose through the others to the last (rocker program).
 DRIVES = ("full turn", "part of a turn")
 
 
