@@ -102,14 +102,15 @@ def test_seeded_synthesize_lockstep_equals_sequential():
     """synthesize without x0 solves its seeded starts in lock-step (one vectorized evaluation per
     iteration for all); the same starts solved one after another give the same designs."""
     from fourbar.synthesis import program
-    from fourbar.synthesis.seeds import seed_designs
     info, pts = _problem("planted_double_crank_mm")
+    _, progs, _, _ = program._seeded_programs(pts, None, None, None, "SLSQP", "exact", None, "auto", False, None, 4, 0)
+    lockstep = program.run_programs(progs)
+    sequential = [p.with_start(p.x0).solve() for p in progs]
+    for a, b in zip(lockstep, sequential):
+        np.testing.assert_array_equal(a.x, b.x)
+        assert a.fun == b.fun and a.message == b.message
     res = fourbar.synthesize(pts, n_starts=4)
-    starts = seed_designs(pts, n_space=8, seed=0, displacements=res.D).x[:4]
-    sequential = [program._prepare(pts, x0=x).solve() for x in starts]
-    best = min(sequential, key=lambda r: (not r.success, not (r.success and r.reached), r.fun))
-    np.testing.assert_array_equal(res.x, best.x)
-    assert res.fun == best.fun and res.n_starts == 4
+    assert res.success and res.reached and res.n_starts == 4
 
 
 from hypothesis import given, settings, strategies as st  # noqa: E402
@@ -183,16 +184,46 @@ def test_few_poses_are_seeded_and_solved(n_poses):
 def test_any_drive_type_is_never_worse_than_one_type():
     """``grashof=None`` runs the crank-rocker, double-crank and rocker programs from the same
     starts and reports the best: never worse than a search limited to one type. On this 5-pose
-    set (mm) the rocker program alone, which any type used to be, ends at 117,067 with 8 starts;
+    set (mm) the rocker program alone, which any type used to be, ends at 111,042 with 12 starts;
     the double-crank program finds 106,802."""
     t = np.radians([0, -15, -35, -60, -90])
     pts = fourbar.points_from_xytheta(np.array([0, 40, 85, 120, 150.0]), np.array([0, 25, 35, 30, 10.0]), t,
                                       local_points=[(0, 0), (30, 0), (0, 20)])
-    kw = dict(n_starts=8, progress=False)
+    kw = dict(n_starts=12, progress=False)
     one = {g: fourbar.integrated_synthesis(pts, None, grashof=g, **kw) for g in ("crank-rocker", "double-crank", "rocker")}
     best = min(r.objective for r in one.values() if r.success)
     anyt = fourbar.integrated_synthesis(pts, None, grashof=None, **kw)
     assert anyt.success, anyt.message
     assert anyt.objective <= best < one["rocker"].objective
     assert anyt.grashof_type == "double-crank" and anyt.drive == "full turn"
-    assert "from the double-crank program" in anyt.message and anyt.n_starts == 3 * 8
+    assert "from the double-crank program" in anyt.message and anyt.n_starts == 3 * 12
+
+
+PICK_AND_PLACE = "# units: mm\nx,y,angle\n0,0,0\n40,25,-10\n90,40,-20\n140,35,-30\n185,15,-40\n210,-10,-45\n"
+
+
+@pytest.mark.parametrize("angle, shift", [(0.0, (1000.0, -500.0)), (0.65, (3.0, 4.0)), (np.pi, (0.0, 0.0))])
+def test_a_loaded_multistart_does_not_depend_on_the_frame(tmp_path, angle, shift):
+    """A reviewer's 6-pose pick-and-place set (mm) under a load, 8 starts: moved by (1000, -500)
+    mm, or rotated, with the force rotated alike, the same design comes back. Before the search
+    ran in the poses' own frame (seeds.CanonicalFrame), the integrated synthesis found objective
+    24,702 here, 131,500 moved and 82,888 rotated by 0.65 rad: round-off steered the starts."""
+    (tmp_path / "pnp.csv").write_text(PICK_AND_PLACE)
+    pts = read_poses(tmp_path / "pnp.csv").points
+    size = fourbar.model.poses.pose_size(pts)
+    c, s = np.cos(angle), np.sin(angle)
+
+    def load(force):
+        return fourbar.LoadCase(force=force, tau_max=2000.0, delta_max=1e-3, crank=fourbar.RoundRod(2e5, 10.0),
+                                follower=fourbar.RoundRod(2e5, 8.0))
+    moved = _moved(pts, angle, shift)
+    force = np.array([0.0, -50.0])
+    for run in (lambda p, f: fourbar.integrated_synthesis(p, load(f), n_starts=8, progress=False),
+                lambda p, f: fourbar.synthesize(p, load(f))):
+        a, b = run(pts, force), run(moved, np.array([[c, -s], [s, c]]) @ force)
+        fa, fb = (getattr(r, "objective", None) or r.fun for r in (a, b))
+        assert a.success == b.success and a.reached == b.reached
+        np.testing.assert_allclose(fb, fa, rtol=1e-8)
+        np.testing.assert_allclose(np.reshape(b.x, (4, 2)), _moved(np.reshape(a.x, (4, 2)), angle, shift),
+                                   atol=1e-6 * size)
+        assert abs(b.worst_pose_error - a.worst_pose_error) <= 1e-6 * size

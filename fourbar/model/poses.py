@@ -12,7 +12,7 @@ from .._validate import array
 
 __all__ = ["validate_points", "pose_matrices", "displacement_matrices", "rigid_displacements",
            "rigidity_defect", "points_from_xytheta", "d_entries", "moved", "pose_size", "choose_displacements",
-           "DISPLACEMENTS", "EXACT_RIGIDITY", "ROUNDING_RIGIDITY"]
+           "displacements_kind", "DISPLACEMENTS", "EXACT_RIGIDITY", "ROUNDING_RIGIDITY"]
 
 #: Accepted values of the ``displacements`` argument of the synthesis functions.
 DISPLACEMENTS = ("auto", "affine", "rigid")
@@ -160,7 +160,17 @@ def choose_displacements(points, displacements="auto"):
             note += (f" (the pose data are not exactly rigid: rigidity defect up to {defect.max():.2g}, "
                      "as from rounding; displacements='affine' keeps eq 3)")
         return rigid_displacements(pts), note
-    return D, "eq 3 displacements (the data are exactly rigid)"
+    return D, EXACT_NOTE
+
+
+#: :func:`choose_displacements`'s note for exactly rigid data with ``"auto"``.
+EXACT_NOTE = "eq 3 displacements (the data are exactly rigid)"
+
+
+def displacements_kind(note):
+    """``"rigid"`` or ``"affine"``: which displacements a note of :func:`choose_displacements`
+    names (to make the same choice for a copy of the poses in another frame)."""
+    return "rigid" if note.startswith("least-squares rigid") else "affine"
 
 
 def points_from_xytheta(x, y, theta, degrees=False, local_points=((0.0, 0.0), (1.0, 0.0), (0.0, 1.0))):

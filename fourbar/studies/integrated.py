@@ -21,6 +21,15 @@ Every constraint and the objective have exact derivatives from the generated cod
 25 via :mod:`fourbar.synthesis.kernels`; the selection conditions are derived in
 :mod:`fourbar.symbolic.kinematics`); the per-start program is :mod:`fourbar.studies.integrated_program`.
 Every result is re-checked independently with :class:`fourbar.kinematics.FourBar`.
+
+The starts run in the poses' own frame and unit (:class:`fourbar.synthesis.seeds.CanonicalFrame`:
+origin at their centroid, axes along their principal axes, lengths in their RMS size, the load case
+converted, every number rounded to 1e-10 of its scale), so a rotation, translation or change of
+length unit of the whole problem gives bitwise the same search. Without it, round-off of the
+user's coordinates steered the starts: on a 6-pose set (mm) with 8 starts, moving the poses by
+(1000, -500) took the worst pose error from 4.97 to 220 mm (tests/test_drive_types.py). The chosen
+design is mapped back, polished on the user's own poses where it is near-exact (the rounding moved
+them by up to 6e-11 of their size), and checked, measured and reported in the user's frame.
 :func:`pose_error` measures how closely a mechanism actually reaches the prescribed poses, with
 rigid and (via :func:`fourbar.fea.deflect`) elastic links. Units: any consistent set.
 """
@@ -33,16 +42,16 @@ from .._validate import number, whole_number
 from ..model.elastic import LoadCase
 from ..model.limits import utilisation_from_margins
 from ..model.kinematics import GRASHOF_SHORTEST_LINK, LINK_NAMES, FourBar, transmission_angle_from_diagonal
-from ..model.poses import choose_displacements, pose_size, validate_points
-from ..synthesis.seeds import DEGENERATE_LINK, pose_frame, rank_key, seed_designs, starting_designs
+from ..model.poses import choose_displacements, displacements_kind, pose_size, validate_points
+from ..synthesis.seeds import DEGENERATE_LINK, CanonicalFrame, pose_frame, rank_key, seed_designs, starting_designs
 from ..synthesis import kernels
 from ..synthesis.arguments import check_options
 from ..synthesis.objective import CONSTRAINT_NAMES
 from ..synthesis.compensation import deflection_range_note
 from ..synthesis.compensation_kernels import program_objective
-from ..synthesis.program import DEFAULT_POSE_TOLERANCE, _compensate
+from ..synthesis.program import DEFAULT_POSE_TOLERANCE, POLISH_RELATIVE, _compensate  # noqa: F401
 from .integrated_program import (FEASIBILITY_TOL, MU_MARGIN, Start, Task, _collinear_passed,  # noqa: F401
-                                 polish_task, program_values, run_start)
+                                 _objective, polish_task, program_values, run_start)
 from ..synthesis.lockstep import VALUES
 from .integrated_lockstep import run_starts
 from ..model.reach import PoseError, pose_error  # noqa: F401  (fourbar.integrated.pose_error)
@@ -63,31 +72,30 @@ def _grashof_names(grashof):
 DRIVE_TYPES = ("crank-rocker", "double-crank", "rocker", None)
 #: The programs a search for any drive type (``grashof=None``) runs, each from the same starts.
 ANY_TYPE_PROGRAMS = ("crank-rocker", "double-crank", "rocker")
-#: The chosen start is polished by a last SLSQP run with ``ftol=0`` when ``ftol`` (absolute, on
-#: objective 26 / L^4) is more than this fraction of its objective: an exact or near-exact problem,
-#: where the first stop leaves the design far from what the arithmetic allows (planted problems:
-#: objective 26 from ~1e-20 to ~1e-21 length^4, pose error ~1e-13). Above it (at most 1e-8 relative
-#: left to gain) the polish did not help on any problem of benchmarks/problems or the paper's
-#: example: it was rejected (ending higher: 1e-10 relative on the paper, and on the surgical
-#: problem 2e10 times the objective, at another point) or 1e-12 lower, for 0.05-0.25 s.
-POLISH_RELATIVE = 1e-8
 #: Default SLSQP bounds: this many times the poses' largest half-extent along a principal axis
 #: (a square box in the principal axes, around the centroid).
 BOUND_FACTOR = 5.0
 
 
-def _frame(pts, bounds):
+def _bounds(bounds):
+    """The user's bounds as an (8, 2) array, or None."""
+    if bounds is None:
+        return None
+    try:
+        b = np.asarray(bounds, float)
+    except (TypeError, ValueError):
+        raise ValueError(f"bounds must be 8 (low, high) pairs of numbers, got {bounds!r}") from None
+    if b.shape != (8, 2) or not np.all(np.isfinite(b)) or np.any(b[:, 0] >= b[:, 1]):
+        raise ValueError(f"bounds must be 8 finite (low, high) pairs with low < high, got {bounds!r}")
+    return b
+
+
+def _frame(pts, b):
     """(centre (8,), rotation (8, 8), length L, bounds in z or None): the nondimensional variables
-    of the per-start program (:mod:`fourbar.studies.integrated_program`)."""
+    of the per-start program (:mod:`fourbar.studies.integrated_program`); ``b``: `_bounds`."""
     centre, axes, spread, size = pose_frame(pts)
     c8 = np.tile(centre, 4)
-    if bounds is not None:
-        try:
-            b = np.asarray(bounds, float)
-        except (TypeError, ValueError):
-            raise ValueError(f"bounds must be 8 (low, high) pairs of numbers, got {bounds!r}") from None
-        if b.shape != (8, 2) or not np.all(np.isfinite(b)) or np.any(b[:, 0] >= b[:, 1]):
-            raise ValueError(f"bounds must be 8 finite (low, high) pairs with low < high, got {bounds!r}")
+    if b is not None:
         zb = (b - c8[:, None]) / size
         return c8, np.eye(8), size, tuple(map(tuple, zb))
     rot = np.kron(np.eye(4), axes)
@@ -209,20 +217,22 @@ def integrated_synthesis(points, load_case, grashof="crank-rocker", mu_min=40.0,
         raise ValueError(f"executor must have a .map method (concurrent.futures.Executor), got {type(executor).__name__}")
     tol = None if pose_tolerance is None else number(pose_tolerance, "pose_tolerance", positive=True)
     compensate = _compensate(compensate_deflection, load_case)
-    D, d_note = choose_displacements(pts, displacements)
-    centre, rotation, length, zbounds = _frame(pts, bounds)
-    starts, n_exact = _starts(pts, D, n_starts, seed, bounds)
-    tasks = [Task(pts, D, load_case, x0, zbounds, program, (mu_min, mu_max), margin, length, bool(order), opts,
+    D_user, d_note = choose_displacements(pts, displacements)
+    # the search runs in the poses' own frame and unit (seeds.CanonicalFrame), the report in the user's
+    user_bounds = _bounds(bounds)
+    frame = CanonicalFrame.of(pts, principal_axes=user_bounds is None)
+    P, lc = frame.points(pts), frame.load_case(load_case)
+    D = choose_displacements(P, displacements_kind(d_note))[0]
+    b = None if user_bounds is None else frame.bounds(user_bounds)
+    centre, rotation, length, zbounds = _frame(P, b)
+    starts, n_exact = _starts(P, D, n_starts, seed, b)
+    tasks = [Task(P, D, lc, x0, zbounds, program, (mu_min, mu_max), margin, length, bool(order), opts,
                   centre=centre, rotation=rotation, compensate=compensate) for program in programs for x0 in starts]
     runs = _run_all(tasks, executor, progress, f"integrated synthesis ({', '.join(programs)})")
     feasible = sorted((k for k, r in enumerate(runs) if r.feasible),   # exact solutions tie: the more compact
                       key=lambda k: rank_key(runs[k].objective, runs[k].x, length))      # first (rank_key)
-    objs = np.array([runs[k].objective for k in feasible])
+    objs = np.array([runs[k].objective for k in feasible]) * frame.size ** 4              # in the user's unit
     fallback, by = _fallback(runs, tasks)
-    each = f"{len(starts)} for each of the programs {', '.join(programs)}" if len(programs) > 1 else ""
-    msg = (f"{len(feasible)} of {len(runs)} starts feasible ({n_exact} seeded from exact dyads{', ' * bool(each)}{each})"
-           if feasible else f"no feasible start among {len(runs)}{f' ({each})' if each else ''}; reporting the start "
-           f"with {by}")
 
     def checked(k):
         prob = Start(replace(tasks[k], signs=(runs[k].branch, runs[k].order)))
@@ -237,18 +247,31 @@ def integrated_synthesis(points, load_case, grashof="crank-rocker", mu_min=40.0,
     if feasible and rejected == len(feasible):      # none passed: report the best feasible one
         k = feasible[0]
         prob, x, check = checked(k)
+    ok = runs[k].feasible
+    # measured, checked and reported in the user's frame and unit, against the user's poses
+    x = frame.design(x)
+    centre, rotation, length_u, zbounds = _frame(pts, user_bounds)
+    user = replace(tasks[k], points=pts, D=D_user, load_case=load_case, centre=centre, rotation=rotation,
+                   length=length_u, bounds=zbounds, signs=(runs[k].branch, runs[k].order))
+    prob = Start(user)
+    check = _verify(prob, x, grashof)
+    if ok and not check.failed and opts["ftol"] > POLISH_RELATIVE * runs[k].objective / length ** 4:
+        # near-exact: polished on the user's own poses (the frame's rounding moved them by ~1e-10)
+        polished = run_start(polish_task(user, replace(runs[k], x=x)))
+        check_p = _verify(prob, polished.x, grashof) if polished.feasible and \
+            polished.objective <= _objective(x, user, 0) else None
+        if check_p is not None and not check_p.failed:
+            x, check = polished.x, check_p
+    each = f"{len(starts)} for each of the programs {', '.join(programs)}" if len(programs) > 1 else ""
+    msg = (f"{len(feasible)} of {len(runs)} starts feasible ({n_exact} seeded from exact dyads{', ' * bool(each)}{each})"
+           if feasible else f"no feasible start among {len(runs)}{f' ({each})' if each else ''}; reporting the start "
+           f"with {by}")
+    if feasible and rejected == len(feasible):
         msg += f"; all failed the FourBar check, the best with: {', '.join(check.failed)}"
     elif feasible and rejected:
         msg += f"; the {rejected} best failed the FourBar check (e.g. an order defect of the best-fit crank angles)"
     if each:
         msg += f"; the reported design is from the {tasks[k].grashof} program"
-    ok = runs[k].feasible
-    if ok and not check.failed and opts["ftol"] > POLISH_RELATIVE * runs[k].objective / length ** 4:
-        polished = run_start(polish_task(tasks[k], runs[k]))
-        check_p = _verify(prob, polished.x, grashof) if polished.feasible and polished.objective <= runs[k].objective \
-            else None
-        if check_p is not None and not check_p.failed:
-            x, check = polished.x, check_p
     return _finish(prob, x, ok, len(runs), len(feasible), objs, msg, check, tol, d_note)
 
 

@@ -21,8 +21,10 @@ generated code (:mod:`fourbar._generated.kinematic_constraints`, derived in
 
 The variables are nondimensional, ``z = R^T (x - c) / L`` per pivot, with c the centroid of the
 pose points, R their principal axes and L their RMS size (:func:`fourbar.synthesis.seeds.pose_frame`;
-R is the identity when the user gives bounds, which are in the user's axes), so the search and
-its answer do not depend on the length unit, the placement or the orientation of the frame.
+R is the identity when the user gives bounds, which are in the user's axes). The problem itself
+comes in the poses' own frame and unit (:class:`fourbar.synthesis.seeds.CanonicalFrame`,
+:func:`fourbar.studies.integrated.integrated_synthesis`), so that the search and its answer do not
+depend on the length unit, the placement or the orientation of the user's frame.
 
 Without an executor the starts run in lock-step (:func:`fourbar.studies.integrated_lockstep.run_starts`):
 one vectorized evaluation of the program (`program_values`, elementwise over a stack; a single
@@ -30,10 +32,11 @@ design is a stack of one) per SLSQP step for all the running starts, the same an
 after another (tests/test_integrated_lockstep.py). A stuck start stops early
 (:mod:`fourbar.studies.integrated_stops`): after three iterations in a row whose line search ran
 out of trials, or when its violation has stalled at >= 1 for 100 iterations. On the paper's
-example this cuts the lock-step rounds from 1,122 to 284 and the SLSQP iterations from 3,623 to
-2,508, with the same best design (benchmarks/bench_integrated.py, tests/test_integrated_lockstep.py);
-so on every problem of benchmarks/problems with each drive type and 64 starts, run with and
-without the rule.
+example (in the poses' own frame, where every search runs) this cuts the lock-step rounds from
+2,372 to 585 and the SLSQP iterations from 3,993 to 3,042, with the same best design
+(benchmarks/bench_integrated.py, tests/test_integrated_lockstep.py); so, when the rules were chosen,
+on every problem of benchmarks/problems with each drive type and 64 starts, run with and without
+them.
 """
 from dataclasses import dataclass, replace
 

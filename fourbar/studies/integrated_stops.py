@@ -34,20 +34,23 @@ class _Stall:
     - **line search**: the last ``LINE_SEARCH_FAILURES`` iterations each took ``LINE_SEARCH_TRIALS``
       trial points, the most scipy's SLSQP tries: its merit function (objective plus weighted
       violations) did not go down enough along the QP's direction after ten reductions of the
-      step, three times in a row, so SLSQP is taking tiny steps that do not descend. On the
-      paper's example one start (41) runs into a corner of the SLSQP bounds with a1 = b0 = b1 and
-      takes 11 trials per iteration for 80 iterations: 1,122 lock-step rounds, the last ~420 for
-      it alone. With the rule: 284 rounds. 23 starts stop by it; 13 of them would have ended feasible,
-      at 205-242 (the best is 3.17, reached by 14 other starts, as before), and 8 of those stop at
-      an infeasible point, so 33 starts end feasible, not 41.
-      On every problem of benchmarks/problems, with each drive type, the best design is the same
-      (to rounding, for the exact ones: objective 26 below 1e-16).
+      step, three times in a row, so SLSQP is taking tiny steps that do not descend. When the
+      rule was chosen (the search then ran in the user's frame), on the paper's example one start
+      (41) ran into a corner of the SLSQP bounds with a1 = b0 = b1 and took 11 trials per
+      iteration for 80 iterations: 1,122 lock-step rounds, the last ~420 for it alone; with the
+      rule 284. 23 starts stopped by it; 13 of them would have ended feasible, at 205-242 (the
+      best is 3.17, reached by 14 other starts, as before). On every problem of
+      benchmarks/problems, with each drive type, the best design was the same (to rounding, for
+      the exact ones: objective 26 below 1e-16). In the poses' own frame
+      (:class:`fourbar.synthesis.seeds.CanonicalFrame`) it cuts the paper's rounds from 1,209 to
+      585, with the same best design; 33 starts end feasible, not 40.
     - **violation**: the worst violation at the iterates has not improved by 1 % for
       ``STALL_ITERATIONS`` iterations while it is at least ``STALL_VIOLATION``. Such a start ends
       infeasible anyway (starts at violations >= 2e4, a lock-up, ``integrated_program._LOCKED``, running to maxiter
       = 300). One paper start (objective 205, not the best 3.17) stalled for 156 iterations at a
       violation >= 1 and still ended feasible, so it was lost; with the line-search rule this rule
-      stops no start of the paper's example (1 without it).
+      stopped no start of the paper's example (1 without it). In the poses' own frame, without
+      the line-search rule, it cuts the rounds from 2,372 to 1,209.
 
     Both depend on the start's own iterates only, so lock-step and one start after another agree.
     A stopped start answers the last point SLSQP accepted

@@ -18,7 +18,7 @@ import numpy as np
 
 from .._validate import number, whole_number
 from ..model.elastic import LoadCase
-from ..model.poses import DISPLACEMENTS, choose_displacements, validate_points
+from ..model.poses import DISPLACEMENTS, choose_displacements, displacements_kind, validate_points
 from .arguments import COORDINATES, _bounds, _coordinate_index, _held_coordinates, _start_vector, check_options  # noqa: F401
 from .result import SynthesisResult
 from .scaled import (DEFAULT_POSE_TOLERANCE, DEGENERATE_LINK, FEASIBILITY_TOL, _ScaledProgram,  # noqa: F401
@@ -33,6 +33,15 @@ _METHODS = {m.lower(): m for m in ("SLSQP", "trust-constr", "COBYLA", "COBYQA", 
                                    "TNC", "CG", "Nelder-Mead", "Powell")}
 _CONSTRAINED = {"SLSQP", "trust-constr", "COBYLA", "COBYQA"}
 _DEFAULT_OPTIONS = {"SLSQP": {"maxiter": 200, "ftol": 1e-12}}
+#: The chosen start of a multistart (:func:`synthesize`, :func:`fourbar.integrated_synthesis`) is
+#: polished by a last SLSQP run with ``ftol=0`` when ``ftol`` (absolute, on
+#: objective 26 / L^4) is more than this fraction of its objective: an exact or near-exact problem,
+#: where the first stop leaves the design far from what the arithmetic allows (planted problems:
+#: objective 26 from ~1e-20 to ~1e-21 length^4, pose error ~1e-13). Above it (at most 1e-8 relative
+#: left to gain) the polish did not help on any problem of benchmarks/problems or the paper's
+#: example: it was rejected (ending higher: 1e-10 relative on the paper, and on the surgical
+#: problem 2e10 times the objective, at another point) or 1e-12 lower, for 0.05-0.25 s.
+POLISH_RELATIVE = 1e-8
 
 
 def _prepare(points, load_case=None, x0=None, bounds=None, fixed=None, method="SLSQP", jac="exact",
@@ -172,19 +181,8 @@ def synthesize(points, load_case=None, x0=None, bounds=None, fixed=None, method=
                         compensate_deflection)
         prog.pose_tolerance = tol
         return _with_reach(prog.solve())
-    first = _prepare(points, load_case, np.zeros(8) + np.arange(8), bounds, fixed, method, jac, options,
-                     displacements, compensate_deflection)   # validates every argument once
-    from .seeds import rank_key, seed_designs, starting_designs
-    seeds = seed_designs(first.pts, n_space=max(2 * n, 8), seed=seed, displacements=first.D)
-    starts, n_exact = starting_designs(seeds, n)
-    if first.bounds is not None:
-        lo = np.full(8, -np.inf)
-        hi = np.full(8, np.inf)
-        lo[first.free], hi[first.free] = (first.full([b[i] for b in first.bounds]) for i in (0, 1))
-        starts = np.clip(starts, lo, hi)
-    progs = [first.with_start(x) for x in starts]                    # the held coordinates written in
-    for prog in progs:
-        prog.pose_tolerance = tol
+    first, progs, n_exact, frame = _seeded_programs(points, load_case, bounds, fixed, method, jac, options,
+                                                    displacements, compensate_deflection, tol, n, seed)
     results = run_programs(progs) if len(progs) > 1 else [progs[0].solve()]
     # feasible first, then those whose mechanism reaches the poses (a dyad pair driven from the wrong
     # side may need to pass a toggle: same objective, poses missed), then the smallest objective; of
@@ -193,7 +191,8 @@ def synthesize(points, load_case=None, x0=None, bounds=None, fixed=None, method=
     # Exact solutions tie on the objective (`ranking_objective`: their round-off would decide, and
     # differ with the unit and the frame; 4 poses have a continuum of them): of those the smaller
     # pose error (to 1e-9 of the size), then the smaller perimeter
-    size = seeds.size
+    from .seeds import rank_key, pose_frame
+    size = pose_frame(progs[0].pts)[3]
 
     def rank(k):
         r = results[k]
@@ -203,10 +202,51 @@ def synthesize(points, load_case=None, x0=None, bounds=None, fixed=None, method=
         return (not r.success, not reached, *rank_key(r.fun, r.x, size, r.worst_pose_error if r.success else None))
     best = min(range(len(results)), key=rank)
     res = results[best]
+    if frame is not None:          # the best, solved again on the user's own poses, in the user's frame
+        near_exact = first.method == "SLSQP" and res.success and \
+            first.options.get("ftol", 1e-6) > POLISH_RELATIVE * res.fun / res.objective_scale
+        res = first.with_start(frame.design(res.x)).solve()
+        if near_exact:             # the frame's rounding moved the poses by ~1e-10: polished with ftol 0
+            polish = first.with_start(res.x)
+            polish.options = {**first.options, "ftol": 0.0, "maxiter": 100}
+            p = polish.solve()
+            if p.fun < res.fun and np.all(p.margins >= -FEASIBILITY_TOL) and "degenerate design" not in p.message:
+                res = first.with_start(p.x).solve()
     res = dataclasses.replace(res, n_starts=len(results), message=(
         f"best of {len(results)} seeded starts ({n_exact} from exact dyads; "
         f"{sum(r.success for r in results)} feasible): {res.message}"))
     return _with_reach(res)
+
+
+def _seeded_programs(points, load_case, bounds, fixed, method, jac, options, displacements, compensate, tol, n,
+                     seed):
+    """The programs of :func:`synthesize`'s seeded starts: ``(first, programs, n_exact, frame)``.
+    ``first`` validates every argument (the user's frame). Without bounds and held coordinates
+    (both in the user's axes) the starts run in the poses' own frame and unit
+    (:class:`fourbar.synthesis.seeds.CanonicalFrame`, ``frame``), so that the search does not
+    depend on the user's frame or unit, and the best is solved again from there on the user's own
+    poses; else (``frame`` None) in the user's frame."""
+    from .seeds import CanonicalFrame, seed_designs, starting_designs
+    first = _prepare(points, load_case, np.zeros(8) + np.arange(8), bounds, fixed, method, jac, options,
+                     displacements, compensate)   # validates every argument once
+    first.pose_tolerance = tol
+    frame, search = None, first
+    if bounds is None and fixed is None:
+        frame = CanonicalFrame.of(first.pts)
+        search = _prepare(frame.points(first.pts), frame.load_case(first.lc), np.zeros(8) + np.arange(8), None, None,
+                          method, jac, options, displacements_kind(first.displacements), compensate)
+        search.pose_tolerance = None if tol is None else tol / frame.size
+    seeds = seed_designs(search.pts, n_space=max(2 * n, 8), seed=seed, displacements=search.D)
+    starts, n_exact = starting_designs(seeds, n)
+    if search.bounds is not None:
+        lo = np.full(8, -np.inf)
+        hi = np.full(8, np.inf)
+        lo[search.free], hi[search.free] = (search.full([b[i] for b in search.bounds]) for i in (0, 1))
+        starts = np.clip(starts, lo, hi)
+    progs = [search.with_start(x) for x in starts]                    # the held coordinates written in
+    for prog in progs:
+        prog.pose_tolerance = search.pose_tolerance
+    return first, progs, n_exact, frame
 
 
 def _pose_tolerance(value):

@@ -28,8 +28,8 @@ from ..model.poses import displacement_matrices, validate_points
 from .burmester import center_point_curve, circle_point_for, exact_dyads
 import fourbar.synthesis.kernels as kernels
 
-__all__ = ["Seeds", "seed_designs", "starting_designs", "pose_frame", "latin_hypercube", "rank_key",
-           "ranking_objective", "perimeter_rank",
+__all__ = ["Seeds", "seed_designs", "starting_designs", "pose_frame", "CanonicalFrame", "canonical_round",
+           "latin_hypercube", "rank_key", "ranking_objective", "perimeter_rank",
            "BOX_FACTOR", "DEGENERATE_LINK", "EXACT_OBJECTIVE"]
 
 #: Half-width of the start box, in multiples of the poses' largest half-extent along a principal axis.
@@ -80,6 +80,70 @@ def pose_frame(points):
     spread = np.abs(rel @ axes).max(axis=0)
     size = float(np.sqrt(np.mean(np.sum(rel ** 2, axis=1))))
     return centre, axes, spread, size
+
+
+#: In :class:`CanonicalFrame`, every number of the problem is rounded to the power of two nearest
+#: this fraction of its own scale (the coordinates: of the poses' size).
+CANONICAL_QUANTUM = 1e-10
+
+
+def canonical_round(a, scale):
+    """``a`` rounded to the power of two nearest :data:`CANONICAL_QUANTUM` times ``scale``
+    (unchanged for a scale of 0)."""
+    a = np.asarray(a, float)
+    if not scale > 0:
+        return a
+    quantum = 2.0 ** np.round(np.log2(CANONICAL_QUANTUM * scale))
+    return np.round(a / quantum) * quantum
+
+
+@dataclass(frozen=True)
+class CanonicalFrame:
+    """The poses' own frame and unit, where a multistart runs so that its answer does not depend
+    on the user's frame or length unit: origin ``centre`` (the centroid of the pose points),
+    ``axes`` (their principal axes, :func:`pose_frame`, or the identity for bounds given in the
+    user's axes), length unit ``size`` (their RMS size). Every number of the problem in it is
+    rounded to :data:`CANONICAL_QUANTUM` of its scale (`canonical_round`): a rotation,
+    translation or change of unit of the input changes them by round-off only, which the rounding
+    removes (unless a number lies within round-off of a rounding boundary), so the search takes
+    bitwise the same steps. The poses move by at most 6e-11 of their size. A design found in this
+    frame is `design`'d back to the user's, where it is measured against the user's own poses."""
+    centre: np.ndarray
+    axes: np.ndarray
+    size: float
+
+    @classmethod
+    def of(cls, points, principal_axes=True):
+        centre, axes, _, size = pose_frame(points)
+        return cls(centre, axes if principal_axes else np.eye(2), size)
+
+    def points(self, points):
+        """Points (..., 2) of the user's frame in this one, rounded."""
+        return canonical_round((np.asarray(points, float) - self.centre) @ self.axes / self.size, 1.0)
+
+    def design(self, X):
+        """Designs X (..., 8) of this frame -> the user's frame and unit."""
+        X = np.asarray(X, float)
+        return (X.reshape(X.shape[:-1] + (4, 2)) @ self.axes.T * self.size + self.centre).reshape(X.shape)
+
+    def bounds(self, b):
+        """Bounds (8, 2) of the design coordinates, user's axes (``axes`` the identity) -> this frame."""
+        return (np.asarray(b, float) - np.tile(self.centre, 4)[:, None]) / self.size
+
+    def load_case(self, lc):
+        """A LoadCase in this frame: the force rotated into the axes; in the unit ``size``: torque
+        limit and deflection limit / size, diameters / size, moduli and yield strength * size^2
+        (the margins of eqs 18, 21 and 25 are unchanged), each rounded to its own scale."""
+        if lc is None:
+            return None
+        from ..model.elastic import RoundRod
+        L = self.size
+        r = lambda v: float(canonical_round(v, abs(v)))                              # noqa: E731
+        rod = lambda s: RoundRod(r(s.E * L ** 2), r(s.diameter / L))                   # noqa: E731
+        f = self.axes.T @ lc.force
+        return lc.replace(force=canonical_round(f, float(np.linalg.norm(f))), tau_max=r(lc.tau_max / L),
+                          delta_max=r(lc.delta_max / L), crank=rod(lc.crank), follower=rod(lc.follower),
+                          yield_strength=None if lc.yield_strength is None else r(lc.yield_strength * L ** 2))
 
 
 def _subsets(n):
