@@ -222,8 +222,8 @@ def test_missed_poses_the_summaries_name_the_limits_where_the_mechanism_is():
     configurations (feasible) and miss the poses; at the configurations the mechanism reaches the
     torque differs. The summaries give the utilisation there, checked by virtual work on an
     independent position analysis at the reached crank angles: synthesize ends with eq 18 active
-    there (u = 1 within round-off: it holds), the integrated synthesis over the limit; the design's
-    verdict names the excess."""
+    there (u = 1 within round-off: it holds, a success), the integrated synthesis over the limit
+    (no success, and the message says why); the design's verdict names the excess."""
     from fourbar.model.limits import utilisation_number
     pts = _planted_points()
     lc = fourbar.LoadCase(force=(0, -500), tau_max=5e3, delta_max=0.5, crank=fourbar.RoundRod(2e5, 12),
@@ -231,12 +231,14 @@ def test_missed_poses_the_summaries_name_the_limits_where_the_mechanism_is():
     seen = set()
     for res in (fourbar.synthesize(pts, lc),
                 fourbar.integrated_synthesis(pts, lc, grashof=None, mu_min=20, mu_max=160, n_starts=8, progress=False)):
-        assert res.success and not res.reached
+        assert not res.reached
         pe = res.pose_error
         u = np.max(_torque_by_virtual_work(res.x, pts[0], pe.theta, lc.force)) / lc.tau_max
         text = res.summary()
+        assert res.success == (u <= 1 + 1e-6), text
         if u > 1 + 1e-6:
             assert f"over its limit: torque utilisation {utilisation_number(u)}" in text, text
+            assert "not feasible where the mechanism is: torque utilisation" in res.message
         else:                            # at most 1 to the virtual work's accuracy: held (an active limit)
             assert "every limit holds" in text and "EXCEEDED" not in text, text
         seen.add(u > 1 + 1e-6)

@@ -71,10 +71,16 @@ def independent_margins(x, points, lc):
     return np.array(out)
 
 
-def assert_feasible(res, points, lc):
+def assert_feasible(res, points, lc, where_reached=True):
     """res succeeded, and its design meets constraints 18, 21, 25 to FEASIBILITY_TOL: by its own
-    margins, by the generated margins recomputed at res.x, and by the independent statics."""
-    assert res.success, res.message
+    margins, by the generated margins recomputed at res.x, and by the independent statics. With
+    ``where_reached=False``: the program's constraints hold (scipy succeeded, every margin at the
+    synthesis configurations), whether or not the limits also hold where the mechanism is when it
+    misses the poses (``success`` then says no, and the message why)."""
+    if where_reached:
+        assert res.success, res.message
+    else:
+        assert res.status == 0 and (res.success or "not feasible where the mechanism is" in res.message), res.message
     tol = syn.FEASIBILITY_TOL
     assert np.all(res.margins >= -tol)
     m = constraint_margins(res.x, displacement_matrices(points), points[:, 1], lc)
@@ -148,18 +154,20 @@ def test_loaded_solution_margins_match_independent_statics(force):
     lc = load_case(tau_max=300.0, force=force)                              # the exact mechanism needs ~400 in-lbf
     assert independent_margins(TRUTH, POINTS, lc)[:, 0].min() < 0
     res = synthesize(POINTS, lc, x0=X_NEAR)
-    assert res.success, res.message
     np.testing.assert_allclose(res.margins, independent_margins(res.x, POINTS, lc), rtol=1e-9, atol=1e-9)
     assert res.margins.min() == pytest.approx(0.0, abs=1e-7)   # the torque limit binds
     assert res.fun > 1e-8                                      # at the price of pose accuracy
     assert res.multipliers.shape == (len(POINTS), 3) and res.multipliers.max() > 0
-    assert_feasible(res, POINTS, lc)
+    assert_feasible(res, POINTS, lc, where_reached=False)
+    # the poses missed, the mechanism sits elsewhere, where its torque exceeds the limit: no success
+    assert not res.reached and not res.success and "not feasible where the mechanism is: torque" in res.message
 
 
 def test_exact_and_fd_jacobians_reach_the_same_design():
     lc = load_case(tau_max=300.0)
     a, b = synthesize(POINTS, lc, x0=X_NEAR), synthesize(POINTS, lc, x0=X_NEAR, jac="fd")
-    assert a.success and b.success
+    assert_feasible(a, POINTS, lc, where_reached=False)
+    assert_feasible(b, POINTS, lc, where_reached=False)
     np.testing.assert_allclose(a.x, b.x, atol=1e-4)
 
 
@@ -208,7 +216,8 @@ def test_x0_accepts_every_mechanism_form():
 def test_every_success_is_feasible():
     """Random starts within +-0.6 of the known mechanism, torque limits on both sides of the
     torque the exact mechanism needs: every success is feasible, and the check is not vacuous
-    (there are successes, among them some where the torque limit is active)."""
+    (there are successes, and program solutions where the torque limit is active; those miss the
+    poses, and are successes only where the limits also hold at the configurations reached)."""
     need = np.sqrt(1 - independent_margins(TRUTH, POINTS, load_case(tau_max=1.0))[:, 0]).max()
     rng = np.random.default_rng(2009)
     n_success = n_active = 0
@@ -222,6 +231,8 @@ def test_every_success_is_feasible():
         if res.success:
             assert_feasible(res, POINTS, lc)
             n_success += 1
+        if res.status == 0 and res.margins.min() >= -syn.FEASIBILITY_TOL:
+            assert_feasible(res, POINTS, lc, where_reached=False)
             n_active += bool(res.margins[:, 0].min() < 1e-6)
     assert n_success >= 1 and n_active >= 1, (n_success, n_active)
 
@@ -249,7 +260,9 @@ def test_lockup_is_infeasible_never_nan():
     assert np.all(np.isfinite(prob.cons(x[prob.free]))) and np.all(np.isfinite(prob.cons_jac(x[prob.free])))
     out = synthesize(POINTS, load_case(), x0=x)                  # starting there raises nothing,
     assert np.isfinite(out.fun) and not np.isnan(out.margins).any()
-    assert_feasible(out, POINTS, load_case())                    # and the solver leaves the lock-up
+    assert_feasible(out, POINTS, load_case(), where_reached=False)   # and the solver leaves the lock-up
+    # ...to a design that misses the poses and locks up where the mechanism actually is: no success
+    assert not out.success and "lock-up at pose(s)" in out.message
 
 
 def test_scipy_error_is_wrapped(monkeypatch):

@@ -56,6 +56,7 @@ from ..synthesis.lockstep import VALUES
 from .integrated_lockstep import run_starts
 from ..model.reach import PoseError, pose_error  # noqa: F401  (fourbar.integrated.pose_error)
 from .integrated_result import DRIVES, IntegratedResult, loaded_pose_errors
+from ..synthesis.result import infeasible_where_reached
 
 __all__ = ["PoseError", "IntegratedResult", "pose_error", "integrated_synthesis", "FEASIBILITY_TOL"]
 
@@ -194,7 +195,8 @@ def integrated_synthesis(points, load_case, grashof="crank-rocker", mu_min=40.0,
         The feasible start with the smallest eq 26 that passes the independent FourBar check
         (on a near-exact problem polished by a last SLSQP run with ``ftol=0``,
         :data:`POLISH_RELATIVE`), with its pose error. ``success``: the
-        constraints hold and the check passes; ``reached``: the poses are reached within
+        constraints hold and the check passes, and where the poses are missed the limits hold at
+        the configurations the mechanism reaches too; ``reached``: the poses are reached within
         ``pose_tolerance``; a miss is stated in the message with its number.
     """
     pts = validate_points(points, "points", min_poses=3, distinct=True)
@@ -416,6 +418,9 @@ def _finish(prob, x, ok, n, n_feas, objs, msg, check, pose_tolerance, displaceme
         why = f" ({perr.note})" if perr is not None and perr.note and not np.isfinite(worst) else ""
         msg += (f"; the poses are missed: worst pose error {worst:.4g}{why}, rotation {rot:.3g} deg, above the pose "
                 f"tolerance {tol:.3g}")
+    why = "" if t.compensate or not (ok and not check.failed) else infeasible_where_reached(perr, t.load_case, reached)
+    if why:
+        msg += f"; {why}"
     with np.errstate(all="ignore"):
         fun = float(program_objective(x, t.D, prob.q, t.load_case, t.compensate)[0])
         note = deflection_range_note(x, t.D, prob.q, t.load_case) if t.compensate and np.all(np.isfinite(x)) else ""
@@ -425,7 +430,7 @@ def _finish(prob, x, ok, n, n_feas, objs, msg, check, pose_tolerance, displaceme
                 "design (inf): the load locks it up or deflects it beyond the linear model")
     if note:
         msg += f"; {note}"
-    return IntegratedResult(mech, x, fun, margins, bool(ok and not check.failed and not note), n,
+    return IntegratedResult(mech, x, fun, margins, bool(ok and not check.failed and not note and not why), n,
                             n_feas, check.grashof_type, check.transmission_range, check.branch_defect,
                             check.order_defect, perr, msg, objs, pose_tolerance=tol, reached=reached,
                             worst_pose_error=worst, worst_rotation_error=rot, drive=check.drive,

@@ -21,7 +21,8 @@ class IntegratedResult:
 
     ``mechanism``: dict a0, a1, b0, b1; ``x`` (8,); ``objective``: eq 26; ``margins``: dict
     constraint name -> margin(s), >= 0 feasible (per-pose arrays for eqs 18/21/25, branch and
-    order); ``success``: a feasible start was found *and* the independent check passed;
+    order); ``success``: a feasible start was found *and* the independent check passed
+    (and, the poses missed, the limits hold where the mechanism is);
     ``n_starts``, ``n_feasible``; ``grashof_type``, ``transmission_angle_range`` (deg, full
     rotation), ``branch_defect``, ``order_defect``: from :class:`fourbar.kinematics.FourBar`,
     not from the constraints; ``pose_error``: :class:`PoseError`; ``message``; ``start_objectives``:

@@ -150,7 +150,10 @@ def synthesize(points, load_case=None, x0=None, bounds=None, fixed=None, method=
     -------
     SynthesisResult
         ``success`` is True only when scipy succeeded, every margin >= -1e-8 and no link is
-        degenerate: the constraints hold. ``reached`` says whether the mechanism reaches the
+        degenerate: the constraints hold; and, when the poses are missed (the mechanism then sits
+        elsewhere than at the synthesis configurations), the limits hold at the configurations it
+        reaches too (:func:`fourbar.synthesis.result.infeasible_where_reached`; without ``x0``:
+        the best seeded start's). ``reached`` says whether the mechanism reaches the
         poses (``worst_pose_error``, ``worst_rotation_error`` in degrees); a design that meets the
         constraints but misses the poses says so in its message, with the number. Limits no
         design can meet (e.g. a tiny tau_max) give success=False and a message naming the limit,
@@ -263,6 +266,11 @@ def _with_reach(res):
             res = dataclasses.replace(res, success=False, message=f"{res.message}; {note}")
     if res.reached or not np.all(np.isfinite(res.x)):
         return res
+    if res.success and not res.compensated:
+        from .result import infeasible_where_reached
+        why = infeasible_where_reached(res.pose_error, res.load_case, res.reached)
+        if why:
+            res = dataclasses.replace(res, success=False, message=f"{res.message}; {why}")
     if res.compensated:          # a compensated design is judged loaded
         pe = res.loaded_pose_error
         where = "" if pe is None or pe.elastic_max_distance is None else \

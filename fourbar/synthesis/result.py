@@ -35,7 +35,9 @@ class SynthesisResult:
     fun : float
         Objective 26 at ``x``, unscaled (units length^4).
     success : bool
-        True only if scipy reported success and every margin is >= -:data:`FEASIBILITY_TOL`.
+        True only if scipy reported success and every margin is >= -:data:`FEASIBILITY_TOL`
+        (:func:`fourbar.synthesize` adds: where the poses are missed, the limits hold at the
+        configurations the mechanism reaches, :func:`infeasible_where_reached`).
     message : str
         scipy's message plus any lock-up and each violated limit with its poses (1-based) and its
         largest utilisation = value / limit (:func:`fourbar.model.limits.check_limits` at the
@@ -226,13 +228,13 @@ def worst_rotation(pe, loaded=False):
     return float(np.nanmax(np.abs(r)))
 
 
-def reached_limits_phrase(pe, load_case, reached):
-    """With a load case and the poses missed: the limits exceeded at the configurations the
-    mechanism reaches (:func:`fourbar.model.limits.limits_where_reached`; the synthesis holds them at
-    its synthesis configurations only), or that none is; "" otherwise. The one wording of
-    :class:`SynthesisResult` and the integrated synthesis's result."""
+def limits_exceeded_where_reached(pe, load_case, reached):
+    """With a load case and the poses missed: ``(exceeded, note)``, the limits exceeded at the
+    configurations the mechanism reaches (:func:`fourbar.model.limits.limits_where_reached`; the
+    synthesis holds them at its synthesis configurations only) as phrases with their utilisation
+    and pose, and lock-ups; None otherwise (no load case, poses reached, nothing reachable)."""
     if reached or load_case is None or pe is None or pe.mechanism is None or not np.any(pe.reachable):
-        return ""
+        return None
     from ..model.limits import limits_where_reached
     from ..model.limits import utilisation_number
     chk = limits_where_reached(pe, load_case)
@@ -240,8 +242,28 @@ def reached_limits_phrase(pe, load_case, reached):
            for lim in chk.limits if lim.exceeded_poses]
     if chk.locked.any():
         bad.append(f"lock-up at pose(s) {(np.flatnonzero(chk.locked) + 1).tolist()}")
-    text = ("over its limit: " + ", ".join(bad) if bad else "every limit holds") + (f" ({chk.note})" if chk.note else "")
+    return bad, chk.note
+
+
+def reached_limits_phrase(pe, load_case, reached):
+    """The summary's phrase on :func:`limits_exceeded_where_reached` ("" where not evaluated): the
+    one wording of :class:`SynthesisResult` and the integrated synthesis's result."""
+    found = limits_exceeded_where_reached(pe, load_case, reached)
+    if found is None:
+        return ""
+    bad, note = found
+    text = ("over its limit: " + ", ".join(bad) if bad else "every limit holds") + (f" ({note})" if note else "")
     return "; at the configurations the mechanism reaches (not the synthesis configurations, the poses being missed) " + text
+
+
+def infeasible_where_reached(pe, load_case, reached):
+    """The message part saying why a result whose constraints hold at the synthesis configurations
+    is no success: a limit exceeded (or a lock-up) where the mechanism actually is, the poses
+    being missed; "" when none is (or not evaluated)."""
+    found = limits_exceeded_where_reached(pe, load_case, reached)
+    if not found or not found[0]:
+        return ""
+    return f"not feasible where the mechanism is: {', '.join(found[0])} at the configurations it reaches"
 
 
 def loaded_phrases(has_load_case, compensated, loaded_pe, worst_loaded, rigid_rotation):
