@@ -213,3 +213,18 @@ def test_text_booleans_and_none_are_not_numbers(bad):
     rod = fourbar.RoundRod(29e6, 0.75)
     with pytest.raises(ValueError, match="tau_max must be numeric"):
         fourbar.LoadCase(force=(0, -1000), tau_max=bad, delta_max=0.013, crank=rod, follower=rod)
+
+
+def test_flags_and_load_cases_of_the_syntheses_are_checked():
+    """order and progress are True or False (a string was taken as True); pose_error's load_case
+    is a LoadCase (a string reached deep inside as an AttributeError); "any" is None's name."""
+    ex = paper_example()
+    with pytest.raises(ValueError, match="order must be True or False"):
+        fourbar.integrated_synthesis(ex.points, None, order="no")
+    with pytest.raises(ValueError, match="progress must be True or False"):
+        fourbar.integrated_synthesis(ex.points, None, progress="no")
+    with pytest.raises(ValueError, match="load_case must be a fourbar.LoadCase or None"):
+        fourbar.pose_error(np.arange(8.0), ex.points, "x")
+    a = fourbar.integrated_synthesis(ex.points, None, grashof="any", n_starts=2, progress=False)
+    b = fourbar.integrated_synthesis(ex.points, None, grashof=None, n_starts=2, progress=False)
+    np.testing.assert_array_equal(a.x, b.x)

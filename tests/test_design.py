@@ -103,6 +103,8 @@ def test_infeasible_load_case_exits_1_naming_the_limit(tmp_path, capsys):
     ("# units: mm\n# a comment\n\nx,y,angle\n1,2,3\n4,five,6\n7,8,9\n", "row 6, column 'y'"),  # line of the file
     ("x,y,angle\n1,2,3\n", "at least 3"),
     ("", "empty"),
+    ("x,y,angle\n0,0,0\n10,2,3,4\n20,5,7\n30,1,2\n", "row 3: 4 values for the 3 columns"),   # a decimal comma
+    ("x,y,angle\n0,0,0\n1e160,0,10\n2e160,1e160,20\n", "coordinates up to 1e+60 in magnitude"),
 ])
 def test_bad_pose_file_exits_2_naming_file_and_row(tmp_path, capsys, content, fragment):
     src = tmp_path / "bad.csv"
@@ -120,6 +122,7 @@ def test_bad_pose_file_exits_2_naming_file_and_row(tmp_path, capsys, content, fr
     (["--force", "0", "-1"], "a load case needs"),
     (["--starts", "0"], "--starts"),
     (["--mu-min", "150", "--mu-max", "140"], "--mu-min"),
+    (["--load-at", "300", "0"], "--load-at places the load on the coupler; it needs the load case"),
 ])
 def test_bad_options_exit_2_before_any_work(tmp_path, capsys, args, fragment):
     src = _write_points_csv(tmp_path / "p.csv", _planted_points())
@@ -272,3 +275,34 @@ def test_pose_file_errors_name_rows_of_the_file(tmp_path):
                               {"x": 2, "y": 1, "angle": 20}]))
     with pytest.raises(PoseFileError, match=r"pose 2, column 'y': not a number: True"):
         read_poses(js)
+
+
+def test_load_at_must_be_finite(tmp_path, capsys):
+    src = _write_xya_csv(tmp_path / "p.csv", _planted_points())
+    assert main(["design", str(src), "--load-at", "nan", "0", *LOAD, *ROOMY]) == 2
+    assert "--load-at" in capsys.readouterr().err
+
+
+def test_the_first_line_gives_each_worst_error_with_its_own_pose():
+    """The worst pose error and the worst rotation error are named with their own poses."""
+    pts = _planted_points()
+    des = fourbar.design.make_design(pts, None, mu_min=20, mu_max=160, n_starts=4, units="mm")
+    line = des.summary().splitlines()[0]
+    d, r = np.asarray(des.pose_error), np.abs(np.asarray(des.rotation_error_deg))
+    assert f"(pose {int(np.nanargmax(d)) + 1}); worst rotation error {np.nanmax(r):.4g} deg " \
+           f"(pose {int(np.nanargmax(r)) + 1})" in line, line
+
+
+def test_euler_buckling_without_a_yield_strength_says_when_it_holds():
+    """Without a yield strength the buckling limit is Euler's (eq 19): the summary gives the
+    critical stress P_cr / A and the yield strength it needs (twice that, Johnson's limit)."""
+    pts = _planted_points()
+    lc = fourbar.LoadCase(force=(0, -500), tau_max=1e9, delta_max=1e3, crank=fourbar.RoundRod(2e5, 12),
+                          follower=fourbar.RoundRod(2e5, 8))
+    des = fourbar.design.make_design(pts, lc, mu_min=20, mu_max=160, n_starts=4, units="mm")
+    stress = np.nanmax(des.loads.buckling_load) / (np.pi * 8.0 ** 2 / 4)
+    text = des.summary()
+    assert f"critical stress P_cr/A up to {stress:.4g} MPa" in text and f"exceeds {2 * stress:.4g} MPa" in text
+    lcy = lc.replace(yield_strength=250.0)
+    assert "Euler's load" not in fourbar.design.make_design(pts, lcy, mu_min=20, mu_max=160, n_starts=4,
+                                                            units="mm").summary()

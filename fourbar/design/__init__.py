@@ -77,9 +77,10 @@ class Design:
         L = u.get("length", "")
         sp = f" {L}" if L else ""
         worst = int(np.nanargmax(self.pose_error)) + 1
-        lines = [f"worst pose error: {np.nanmax(self.pose_error):.4g}{sp} (pose {worst}), "
-                 f"{np.nanmax(np.abs(self.rotation_error_deg)):.4g} deg rotation; tolerance {self.pose_tolerance:.4g}{sp}: "
-                 + ("poses reached" if self.reached else "POSES MISSED")]
+        rot = np.abs(np.asarray(self.rotation_error_deg, float))
+        turned = f"{np.nanmax(rot):.4g} deg (pose {int(np.nanargmax(rot)) + 1})" if np.any(np.isfinite(rot)) else "n/a"
+        lines = [f"worst pose error: {np.nanmax(self.pose_error):.4g}{sp} (pose {worst}); worst rotation error "
+                 f"{turned}; tolerance {self.pose_tolerance:.4g}{sp}: " + ("poses reached" if self.reached else "POSES MISSED")]
         ll = self.link_lengths()
         lines.append("links: " + ", ".join(f"{k} {v:.5g}{sp}" for k, v in ll.items()))
         lo, hi = self.transmission_range
@@ -112,6 +113,11 @@ class Design:
                 if over:
                     fails.append(f"{name} over its limit at the configuration reached at pose {j + 1} "
                                  f"(utilisation {utilisation_number(util[j])})")
+                if name == "buckling" and self.load_case.yield_strength is None:
+                    lines.append(_euler_note(self.loads.buckling_load, self.load_case.follower, u))
+            if u.get("force"):
+                lines.append(f"units: lengths {L}; forces {u['force']}, torques {u.get('torque', '')} and stresses "
+                             f"{u.get('stress', '')} assumed to go with them (the inputs must be in those units)")
         if not self.ok and not fails and self.loads is not None and self.loads.note:
             fails.append(self.loads.note)              # e.g. a pose where the mechanism locks up
         verdict = "meets everything" if self.ok else "does NOT meet everything: " + "; ".join(fails)
@@ -144,6 +150,17 @@ class Design:
                    pose_tolerance=float(d["pose_tolerance"]), reached=bool(d["reached"]),
                    feasible=bool(d["feasible"]), loads=loads, message=d.get("message", ""),
                    inputs=dict(d.get("inputs", {})))
+
+
+def _euler_note(buckling_load, follower, units):
+    """The summary's line on Euler's load (eq 19) without a yield strength: the largest critical
+    stress P_cr / A; Johnson's load, lower, applies where it exceeds half the yield strength."""
+    with np.errstate(invalid="ignore"):
+        stress = float(np.nanmax(np.asarray(buckling_load, float))) / follower.area
+    s = units.get("stress", "")
+    return (f"  (buckling by Euler's load, eq 19, for an elastic column: critical stress P_cr/A up to {stress:.4g}"
+            f"{' ' + s if s else ''}; valid only if the follower's yield strength exceeds {2 * stress:.4g}"
+            f"{' ' + s if s else ''}, else Johnson's lower load applies: give the yield strength, --yield-strength)")
 
 
 def make_design(points, load_case=None, grashof=None, mu_min=40.0, mu_max=140.0, n_starts=64,

@@ -58,7 +58,8 @@ def add_parser(sub):
     o.add_argument("--dxf", type=Path, metavar="OUT", help="a DXF drawing of the linkage at pose 1")
     o.add_argument("--svg", type=Path, metavar="OUT", help="an SVG figure of the linkage and the poses")
     o.add_argument("--csv", type=Path, metavar="OUT", help="a CSV link table")
-    o.add_argument("--figures", type=Path, metavar="DIR", help="a folder for the figures (PNG)")
+    o.add_argument("--figures", type=Path, metavar="DIR", help="a folder for the figures (design.svg: the mechanism "
+                   "in the poses)")
     return p
 
 
@@ -125,6 +126,9 @@ def _validate(ns):
                         "--tau-max, --delta-max)")
     if ns.allowable_stress is not None and not (ns.allowable_stress > 0 and ns.allowable_stress < float("inf")):
         raise _BadInput(f"--allowable-stress must be a positive number, got {ns.allowable_stress}")
+    if ns.load_at is not None and lc is None:
+        raise _BadInput("--load-at places the load on the coupler; it needs the load case (--force, --E, "
+                        "--crank-diameter, --follower-diameter, --tau-max, --delta-max)")
     pf = read_poses(ns.poses, load_at=ns.load_at if ns.load_at is not None else (0.0, 0.0), units=ns.units)
     if ns.load_at is not None and pf.layout == "points":
         raise _BadInput("--load-at applies to x, y, angle pose files; in a px..ry file the load acts at q")

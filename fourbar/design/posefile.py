@@ -62,7 +62,12 @@ def _rows_csv(path):
     reader = csv.reader([ln for _, ln in lines], skipinitialspace=True)
     header = [h.strip().lower() for h in next(reader)]
     # rows are numbered by their line in the file (comment and blank lines counted)
-    rows = [(k, dict(zip(header, (c.strip() for c in r)))) for (k, _), r in zip(lines[1:], reader)]
+    cells = [(k, r) for (k, _), r in zip(lines[1:], reader)]
+    for lineno, r in cells:
+        if len(r) > len(header):      # e.g. decimal commas: 10,5 read as two values
+            raise PoseFileError(f"{path}, row {lineno}: {len(r)} values for the {len(header)} columns {header} "
+                                "(a decimal comma? write decimals with a point)")
+    rows = [(k, dict(zip(header, (c.strip() for c in r)))) for k, r in cells]
     for lineno, row in rows:
         if len(row) < len(header) or any(v == "" for v in row.values()):
             missing = [h for h in header if not row.get(h)]
@@ -163,8 +168,15 @@ def read_poses(path, load_at=(0.0, 0.0), arm=None, units=None):
         if not (np.isfinite(arm) and arm > 0):
             raise PoseFileError(f"arm must be a positive length, got {arm!r}")
         u, v = (float(c) for c in np.asarray(load_at, float).reshape(2))
+        if not (np.isfinite(u) and np.isfinite(v)):
+            raise PoseFileError(f"load_at (--load-at) must be two finite numbers, got {(u, v)}")
         local = ((u - arm, v), (u, v), (u, v + arm))
-        pts = points_from_xytheta(x, y, angles, degrees=True, local_points=local)
+        try:
+            pts = points_from_xytheta(x, y, angles, degrees=True, local_points=local)
+        except ValueError as exc:          # e.g. coordinates so large that the coupler triangle overflows
+            raise PoseFileError(f"{path}: no coupler points p, q, r can be built from these x, y, angle values "
+                                f"(largest coordinate {np.abs(vals[:, :2]).max():.3g}, points {arm:.3g} apart): "
+                                f"{exc}") from None
     try:
         pts = validate_points(pts, "points", min_poses=3, distinct=True)
     except ValueError as exc:

@@ -22,6 +22,10 @@ EXACT_RIGIDITY = 1e-9
 ROUNDING_RIGIDITY = 0.1
 
 
+#: The largest coordinate magnitude of a pose set (objective 26 is a fourth power of lengths).
+MAX_COORDINATE = 1e60
+
+
 def validate_points(points, name="points", min_poses=1, distinct=False):
     """Check a pose set: shape (N, 3, 2), finite, and p, q, r not collinear in any pose; with
     ``distinct`` (the syntheses' prescribed poses) also no two poses the same (to 1e-12 of the
@@ -30,8 +34,15 @@ def validate_points(points, name="points", min_poses=1, distinct=False):
     Returns it as a float array. Raises ValueError naming ``name`` otherwise.
     """
     pts = array(points, name, tail=(3, 2), min_leading=min_poses)
+    big = np.abs(pts).max() if pts.size else 0.0
+    if big > MAX_COORDINATE:
+        raise ValueError(f"{name}: coordinates up to {MAX_COORDINATE:g} in magnitude (objective 26 is a fourth power "
+                         f"of lengths), got {big:.3g}; give them in a larger length unit")
     u = pts[:, 1] - pts[:, 0]
     v = pts[:, 2] - pts[:, 0]
+    m = np.maximum(np.abs(u).max(-1), np.abs(v).max(-1))[:, None]       # per pose: scale-free
+    with np.errstate(invalid="ignore", divide="ignore"):
+        u, v = np.where(m > 0, u / m, 0.0), np.where(m > 0, v / m, 0.0)
     area2 = u[:, 0] * v[:, 1] - u[:, 1] * v[:, 0]
     scale = np.maximum(np.einsum("ij,ij->i", u, u), np.einsum("ij,ij->i", v, v))
     bad = np.flatnonzero(np.abs(area2) <= 1e-12 * np.maximum(scale, np.finfo(float).tiny))
@@ -209,8 +220,9 @@ def points_from_xytheta(x, y, theta, degrees=False, local_points=((0.0, 0.0), (1
         raise ValueError(f"local_points must have shape (3, 2), got {loc.shape}")
     c, s = np.cos(th), np.sin(th)
     R = np.stack([np.stack([c, -s], -1), np.stack([s, c], -1)], -2)      # (N, 2, 2)
-    if abs((loc[1, 0] - loc[0, 0]) * (loc[2, 1] - loc[0, 1]) - (loc[1, 1] - loc[0, 1]) * (loc[2, 0] - loc[0, 0])) \
-            <= 1e-12 * max(np.ptp(loc, axis=0).max(), np.finfo(float).tiny) ** 2:
+    ext = float(np.ptp(loc, axis=0).max())
+    rel = (loc - loc[0]) / ext if 0 < ext < np.inf else np.zeros((3, 2))    # scale-free: no overflow
+    if not abs(rel[1, 0] * rel[2, 1] - rel[1, 1] * rel[2, 0]) > 1e-12:
         raise ValueError(f"local_points must be three non-collinear points, got {loc.tolist()}")
     pts = np.einsum("nij,kj->nki", R, loc) + np.stack([x, y], -1)[:, None, :]
     return validate_points(pts)

@@ -24,6 +24,7 @@ import numpy as np
 
 from .crank_angles import GRID, fit_crank_angles, order_defect, pose_branches
 from .fea import deflect
+from .elastic import LoadCase
 from .kinematics import FourBar
 from .._jsonable import jsonable
 from .._validate import array
@@ -224,6 +225,8 @@ def pose_error(fourbar_or_pivots, points, load_case=None, branch=None, grid=GRID
     PoseError
     """
     pts = validate_points(points, "points")
+    if load_case is not None and not isinstance(load_case, LoadCase):
+        raise ValueError(f"load_case must be a fourbar.LoadCase or None, got {type(load_case).__name__}")
     if not isinstance(elastic_angles, str) or elastic_angles not in ELASTIC_ANGLES:
         raise ValueError(f"elastic_angles must be one of {list(ELASTIC_ANGLES)}, got {elastic_angles!r}")
     if elastic_angles != "rigid" and load_case is None:

@@ -144,7 +144,7 @@ def integrated_synthesis(points, load_case, grashof="crank-rocker", mu_min=40.0,
         Prescribed coupler points p, q, r of each pose (N >= 3).
     load_case : fourbar.LoadCase or None
         Load and limits of eqs 18, 21, 25; None: rigid links, no elastic constraints.
-    grashof : {"crank-rocker", "double-crank", "rocker", None}
+    grashof : {"crank-rocker", "double-crank", "rocker", None (or "any")}
         Drive type. "crank-rocker" (the paper's) and "double-crank" (drag link): Grashof type
         required, transmission angle limited over the crank's whole turn. "rocker": the input
         link rocks through the poses (a double-rocker, a non-Grashof linkage, or any linkage
@@ -202,14 +202,18 @@ def integrated_synthesis(points, load_case, grashof="crank-rocker", mu_min=40.0,
     pts = validate_points(points, "points", min_poses=3, distinct=True)
     if load_case is not None and not isinstance(load_case, LoadCase):
         raise ValueError(f"load_case must be a fourbar.LoadCase or None, got {type(load_case).__name__}")
-    if not (grashof is None or (isinstance(grashof, str) and grashof in DRIVE_TYPES)):
-        raise ValueError(f"grashof must be one of {list(DRIVE_TYPES)}, got {grashof!r}")
+    if not (grashof is None or (isinstance(grashof, str) and grashof in DRIVE_TYPES + ("any",))):
+        raise ValueError(f"grashof must be one of {list(DRIVE_TYPES)} (or 'any', as None), got {grashof!r}")
+    grashof = None if grashof == "any" else grashof
     programs = ANY_TYPE_PROGRAMS if grashof is None else (grashof,)
     mu_min, mu_max = number(mu_min, "mu_min"), number(mu_max, "mu_max")
     if not 0.0 <= mu_min < mu_max <= 180.0:
         raise ValueError(f"need 0 <= mu_min < mu_max <= 180 (degrees), got mu_min={mu_min!r}, mu_max={mu_max!r}")
     n_starts = whole_number(n_starts, "n_starts", 1)
     seed = whole_number(seed, "seed")
+    for name, flag in (("order", order), ("progress", progress)):
+        if not (isinstance(flag, (bool, np.bool_)) or (name == "progress" and flag is None)):
+            raise ValueError(f"{name} must be True or False{' (or None)' if name == 'progress' else ''}, got {flag!r}")
     margin = number(margin, "margin")
     if not 0.0 <= margin < 1.0:
         raise ValueError(f"margin must be in [0, 1), got {margin!r}")

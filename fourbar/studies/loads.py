@@ -24,13 +24,15 @@ __all__ = ["DesignLoads", "design_loads", "unit_set"]
 
 @dataclass(frozen=True, eq=False)
 class DesignLoads:
-    """Per pose (N,): ``theta_deg`` crank angle reached (CCW of a0->a1 from +x), ``reached``;
+    """Per pose (N,): ``theta_deg`` crank angle reached (CCW of a0->a1 from +x), ``assembled``
+    (the mechanism assembles there, at the crank angle closest to the pose; how close it comes is
+    ``pose_error``, which the design's ``reached`` judges);
     ``pose_error`` (largest point distance, length unit) and ``rotation_error_deg``;
     ``torque`` (signed, CCW +), ``follower_force`` (+ compression), ``crank_deflection``,
     ``buckling_load`` (P_cr at the follower's length); ``utilisation``: dict limit name ->
     (N,) value / limit; ``limits``: dict name -> limit value; ``units``; ``note``."""
     theta_deg: np.ndarray
-    reached: np.ndarray
+    assembled: np.ndarray
     pose_error: np.ndarray
     rotation_error_deg: np.ndarray
     torque: np.ndarray
@@ -44,15 +46,16 @@ class DesignLoads:
 
     @property
     def ok(self):
-        """Every pose reached and every utilisation within its limit (:func:`fourbar.model.limits.exceeds`)."""
-        return bool(self.reached.all() and not any(np.any(exceeds(np.nan_to_num(u, nan=np.inf)))
+        """The loads' verdict: every pose's configuration assembles and every utilisation is within
+        its limit (:func:`fourbar.model.limits.exceeds`), whatever the pose error."""
+        return bool(self.assembled.all() and not any(np.any(exceeds(np.nan_to_num(u, nan=np.inf)))
                                                    for u in self.utilisation.values()))
 
     def rows(self):
         """One dict per pose, in the output's units."""
         out = []
         for j in range(len(self.theta_deg)):
-            r = {"pose": j + 1, "crank_angle_deg": self.theta_deg[j], "reached": bool(self.reached[j]),
+            r = {"pose": j + 1, "crank_angle_deg": self.theta_deg[j], "assembled": bool(self.assembled[j]),
                  "pose_error": self.pose_error[j], "rotation_error_deg": self.rotation_error_deg[j],
                  "torque": self.torque[j], "follower_force": self.follower_force[j],
                  "crank_deflection": self.crank_deflection[j], "buckling_load": self.buckling_load[j]}
@@ -105,7 +108,7 @@ def design_loads(mechanism, points, load_case, units=None):
     ok = np.asarray(pe.reachable, bool)
     chk = limits_where_reached(pe, load_case)
     notes = [n for n in (pe.note, chk.note) if n]
-    return DesignLoads(theta_deg=np.degrees(pe.theta), reached=ok, pose_error=pe.max_distance,
+    return DesignLoads(theta_deg=np.degrees(pe.theta), assembled=ok, pose_error=pe.max_distance,
                        rotation_error_deg=pe.rotation_error, torque=chk.torque_signed,
                        follower_force=chk.follower_force, crank_deflection=chk.deflection.value,
                        buckling_load=chk.buckling.limit,
