@@ -306,3 +306,11 @@ def test_euler_buckling_without_a_yield_strength_says_when_it_holds():
     lcy = lc.replace(yield_strength=250.0)
     assert "Euler's load" not in fourbar.design.make_design(pts, lcy, mu_min=20, mu_max=160, n_starts=4,
                                                             units="mm").summary()
+
+
+def test_poses_that_are_no_rigid_motions_are_named_by_file_and_row(tmp_path, capsys):
+    src = tmp_path / "nr.csv"
+    src.write_text("px,py,qx,qy,rx,ry\n# a comment\n0,0,1,0,0,1\n1,1,3,1,1,3\n2,0,3,0,2,1\n4,1,5,1,4,2\n")
+    assert main(["design", str(src), "--starts", "2"]) == 2
+    err = capsys.readouterr().err
+    assert str(src) in err and "pose(s) [2] (row 4) are not rigid motions" in err, err

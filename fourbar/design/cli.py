@@ -24,9 +24,10 @@ def add_parser(sub):
                    help="CSV or JSON pose file: columns x, y, angle (degrees) or px, py, qx, qy, rx, ry")
     p.add_argument("--units", default=None, help="length unit label (e.g. mm, in); default the file's, else none")
     p.add_argument("--grashof", default="any", choices=("any", "crank-rocker", "double-crank", "rocker"),
-                   help="drive type, as in fourbar.integrated_synthesis (any: the crank-rocker, double-crank "
-                        "and rocker searches from the same starts, the best of all; the result says which "
-                        "type it found)")
+                   help="how the input is driven, as in fourbar.integrated_synthesis: crank-rocker or "
+                        "double-crank (a crank through full turns, that Grashof type), rocker (the input rocks "
+                        "over part of a turn through the poses: any Grashof type), any (the three searches from "
+                        "the same starts, the best of all); the result says which type it found")
     p.add_argument("--mu-min", type=float, default=40.0, help="smallest transmission angle (deg)")
     p.add_argument("--mu-max", type=float, default=140.0, help="largest transmission angle (deg)")
     p.add_argument("--starts", type=int, default=64, help="starting points of the multistart search")
@@ -148,8 +149,8 @@ def run(ns):
         design = make_design(pf.points, lc, grashof=None if ns.grashof == "any" else ns.grashof, mu_min=ns.mu_min, mu_max=ns.mu_max,
                              n_starts=ns.starts, seed=ns.seed, pose_tolerance=ns.pose_tolerance, units=pf.units,
                              displacements=ns.displacements)
-    except ValueError as exc:           # e.g. a drive type the synthesis does not know
-        print(f"error: {exc}", file=sys.stderr)
+    except ValueError as exc:           # e.g. poses that are no rigid motions: named by file and row
+        print(f"error: {pf.name_rows(str(exc))}", file=sys.stderr)
         return 2
     print(design.summary())
     if design.loads is not None:

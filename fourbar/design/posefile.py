@@ -47,6 +47,19 @@ class PoseFile:
     units: str
     path: str
     angles_deg: np.ndarray = None
+    rows: tuple = None                   # the file's row (CSV line, JSON entry) of each pose
+
+    def name_rows(self, message):
+        """``message`` about "pose(s) [j, ...]" (numbered in file order) with the file and its rows."""
+        if not self.rows:
+            return f"{self.path}: {message}"
+        word = "row" if str(self.path).lower().endswith(".csv") else "pose"
+
+        def rows(m):
+            ks = [int(k) for k in re.findall(r"\d+", m.group(1))]
+            named = [str(self.rows[k - 1]) for k in ks if 0 < k <= len(self.rows)]
+            return m.group(0) + f" ({word}{'s' if len(named) > 1 else ''} {', '.join(named)})"
+        return f"{self.path}: " + re.sub(r"pose\(s\) \[([\d, ]+)\]", rows, message, count=1)
 
 
 def _rows_csv(path):
@@ -184,4 +197,5 @@ def read_poses(path, load_at=(0.0, 0.0), arm=None, units=None):
         text = re.sub(r"poses (\d+) and (\d+)", lambda m: m.group(0) + f" ({row_word}s " + " and ".join(
             str(rows[int(k) - 1][0]) for k in m.groups()) + ")", str(exc), count=1)
         raise PoseFileError(f"{path}: {text}") from None
-    return PoseFile(points=pts, layout=layout, units=label, path=str(path), angles_deg=angles)
+    return PoseFile(points=pts, layout=layout, units=label, path=str(path), angles_deg=angles,
+                    rows=tuple(n for n, _ in rows))
