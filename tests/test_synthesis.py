@@ -161,6 +161,7 @@ def test_loaded_solution_margins_match_independent_statics(force):
     assert_feasible(res, POINTS, lc, where_reached=False)
     # the poses missed, the mechanism sits elsewhere, where its torque exceeds the limit: no success
     assert not res.reached and not res.success and "not feasible where the mechanism is: torque" in res.message
+    assert res.constraints_hold                                # the program's own verdict stands
 
 
 def test_exact_and_fd_jacobians_reach_the_same_design():

@@ -38,6 +38,10 @@ class SynthesisResult:
         True only if scipy reported success and every margin is >= -:data:`FEASIBILITY_TOL`
         (:func:`fourbar.synthesize` adds: where the poses are missed, the limits hold at the
         configurations the mechanism reaches, :func:`infeasible_where_reached`).
+    constraints_hold : bool
+        The program's own verdict, without that addition: scipy converged, every margin at the
+        synthesis configurations >= -:data:`FEASIBILITY_TOL`, no degenerate link (what a study of
+        the program itself, e.g. its limit prices, asks).
     message : str
         scipy's message plus any lock-up and each violated limit with its poses (1-based) and its
         largest utilisation = value / limit (:func:`fourbar.model.limits.check_limits` at the
@@ -91,6 +95,7 @@ class SynthesisResult:
     D: np.ndarray = field(default=None, repr=False)
     load_case: object = field(default=None, repr=False)
     compensated: bool = False
+    constraints_hold: bool = None        # the program's own verdict (None: as ``success``)
 
     def to_dict(self, units=None):
         """JSON-ready: the mechanism ``{"a0": [x, y], ...}`` (``x``; for a compensated design the pivots in

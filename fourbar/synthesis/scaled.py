@@ -300,4 +300,4 @@ class _ScaledProgram:
                                pose_tolerance=(self.pose_tolerance if self.pose_tolerance is not None
                                                else DEFAULT_POSE_TOLERANCE * self.pose_size),
                                displacements=self.displacements, D=self.D, load_case=self.lc,
-                               compensated=self.compensate)
+                               compensated=self.compensate, constraints_hold=ok)

@@ -42,7 +42,9 @@ class Resynthesis:
     mechanism : FourBar or None
         The optimum as a FourBar (None if its links degenerate).
     feasible : bool
-        ``result.success``: scipy converged and every margin >= -1e-8.
+        ``result.constraints_hold``: scipy converged and every margin >= -1e-8 (the program's
+        verdict; ``result.success`` also asks, where the poses are missed, that the limits hold
+        at the configurations the mechanism reaches, and the messages say when they do not).
     active : (N, 3) bool
         Margin below :data:`ACTIVE_TOL` (columns: :data:`fourbar.objective.CONSTRAINT_NAMES`).
     utilisation : (N, 3)
@@ -179,6 +181,7 @@ def resynthesis(points, load_case, x0, fixed=None, units=None, **synth_kwargs):
     for small changes of the limit and the same set of active constraints.
     """
     from ...synthesis.program import synthesize   # imported here: synthesis imports much of the package
+    from ...synthesis.result import infeasible_where_reached
 
     pts = validate_points(points, "points")
     if not isinstance(load_case, LoadCase):
@@ -207,11 +210,14 @@ def resynthesis(points, load_case, x0, fixed=None, units=None, **synth_kwargs):
         _, kkt = _kkt_scale(res.x, res.D, pts, load_case, lam_s, free)      # the KKT residual, as a check
     lam = None if lam_s is None or scale is None else lam_s * scale
     prices = {k: float("nan") for k in LIMITS}
-    if res.success and lam_s is not None and not np.any(np.nan_to_num(lam_s)):
+    feasible = bool(res.success if res.constraints_hold is None else res.constraints_hold)
+    if feasible and lam_s is not None and not np.any(np.nan_to_num(lam_s)):
         prices = {k: 0.0 for k in LIMITS}          # no multiplier: no limit restricts the optimum
-    elif lam is not None and res.success:
+    elif lam is not None and feasible:
         prices = limit_prices(res.x, pts, load_case, lam, D=res.D)
-    if not res.success:
+    if feasible and not res.success:               # the program holds; the mechanism, elsewhere, does not
+        msgs.append(infeasible_where_reached(res.pose_error, load_case, res.reached) or res.message)
+    if not feasible:
         msgs.append("infeasible: " + _infeasible_text(res, pts, load_case, u, util))
     else:
         if active_list:
@@ -223,7 +229,7 @@ def resynthesis(points, load_case, x0, fixed=None, units=None, **synth_kwargs):
                 for nm, v in by.items()))
         else:
             msgs.append("no limit is active: the elastic constraints do not restrict this optimum")
-    return Resynthesis(result=res, mechanism=mech, feasible=bool(res.success), active=active, utilisation=util,
+    return Resynthesis(result=res, mechanism=mech, feasible=feasible, active=active, utilisation=util,
                        active_list=active_list, multipliers=lam, objective_scale=scale, kkt_residual=kkt,
                        prices=prices, load_case=load_case, fixed=dict(fixed or {}), messages=tuple(msgs))
 
