@@ -104,6 +104,7 @@ def test_infeasible_load_case_exits_1_naming_the_limit(tmp_path, capsys):
     ("x,y,angle\n1,2,3\n", "at least 3"),
     ("", "empty"),
     ("x,y,angle\n0,0,0\n10,2,3,4\n20,5,7\n30,1,2\n", "row 3: 4 values for the 3 columns"),   # a decimal comma
+    ("x,y,angle\n0,0,0,\n10,2,3,4\n20,5,7\n30,1,2\n", "row 3: 4 values for the 3 columns"),   # trailing comma ok
     ("x,y,angle\n0,0,0\n1e160,0,10\n2e160,1e160,20\n", "coordinates up to 1e+60 in magnitude"),
 ])
 def test_bad_pose_file_exits_2_naming_file_and_row(tmp_path, capsys, content, fragment):
@@ -239,6 +240,7 @@ def test_missed_poses_the_summaries_name_the_limits_where_the_mechanism_is():
         u = np.max(_torque_by_virtual_work(res.x, pts[0], pe.theta, lc.force)) / lc.tau_max
         text = res.summary()
         assert res.success == (u <= 1 + 1e-6), text
+        assert res.constraints_hold, res.message           # the program's constraints and check hold
         if u > 1 + 1e-6:
             assert f"over its limit: torque utilisation {utilisation_number(u)}" in text, text
             assert "not feasible where the mechanism is: torque utilisation" in res.message
@@ -248,8 +250,9 @@ def test_missed_poses_the_summaries_name_the_limits_where_the_mechanism_is():
     assert seen == {True, False}
     des = fourbar.design.make_design(pts, lc, mu_min=20, mu_max=160, n_starts=8, units="mm")
     u = np.nanmax(des.loads.utilisation["torque"])
-    assert u > 1.0 and not des.ok
+    assert u > 1.0 and not des.ok and des.feasible          # feasible: the synthesis met its constraints
     assert "torque over its limit at the configuration reached at pose" in des.summary()
+    assert "did not meet its constraints" not in des.summary()
 
 
 def test_csv_pose_file_names_its_unit_in_a_comment(tmp_path):

@@ -103,7 +103,8 @@ def test_seeded_synthesize_lockstep_equals_sequential():
     iteration for all); the same starts solved one after another give the same designs."""
     from fourbar.synthesis import program
     info, pts = _problem("planted_double_crank_mm")
-    _, progs, _, _ = program._seeded_programs(pts, None, None, None, "SLSQP", "exact", None, "auto", False, None, 4, 0)
+    _, progs, _, frame = program._seeded_programs(pts, None, None, None, "SLSQP", "exact", None, "auto", False, None,
+                                                  4, 0)
     lockstep = program.run_programs(progs)
     sequential = [p.with_start(p.x0).solve() for p in progs]
     for a, b in zip(lockstep, sequential):
@@ -111,6 +112,9 @@ def test_seeded_synthesize_lockstep_equals_sequential():
         assert a.fun == b.fun and a.message == b.message
     res = fourbar.synthesize(pts, n_starts=4)
     assert res.success and res.reached and res.n_starts == 4
+    # the answer is the best start's, solved again on the user's poses (exact here: ~1e-21)
+    best = min(r.fun for r in lockstep if r.success) * frame.size ** 4
+    assert res.fun <= max(best, 1e-16 * frame.size ** 4)
 
 
 from hypothesis import given, settings, strategies as st  # noqa: E402

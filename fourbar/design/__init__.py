@@ -195,4 +195,4 @@ def make_design(points, load_case=None, grashof=None, mu_min=40.0, mu_max=140.0,
                   drive_type=fb.grashof_type, drive=res.drive,
                   transmission_range=tuple(res.transmission_angle_range), pose_error=pe.max_distance,
                   rotation_error_deg=pe.rotation_error, pose_tolerance=pose_tolerance, reached=reached,
-                  feasible=bool(res.success), loads=loads, message=msg, inputs=inputs)
+                  feasible=bool(res.constraints_hold), loads=loads, message=msg, inputs=inputs)

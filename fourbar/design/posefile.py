@@ -77,7 +77,7 @@ def _rows_csv(path):
     # rows are numbered by their line in the file (comment and blank lines counted)
     cells = [(k, r) for (k, _), r in zip(lines[1:], reader)]
     for lineno, r in cells:
-        if len(r) > len(header):      # e.g. decimal commas: 10,5 read as two values
+        if any(c.strip() for c in r[len(header):]):      # e.g. decimal commas: 10,5 read as two values
             raise PoseFileError(f"{path}, row {lineno}: {len(r)} values for the {len(header)} columns {header} "
                                 "(a decimal comma? write decimals with a point)")
     rows = [(k, dict(zip(header, (c.strip() for c in r)))) for k, r in cells]

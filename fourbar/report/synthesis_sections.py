@@ -148,7 +148,7 @@ def _integrated_section(ex, m, n_starts, out):
     pe_paper = pose_error(m["fourbar"], ex.points, ex.load_case)
     rows = [row("starts / feasible starts", None, [res.n_starts, res.n_feasible],
                 "Latin-hypercube starts, SLSQP with the selection conditions as constraints", 0)]
-    if res.success:
+    if res.constraints_hold:
         im = res.mechanism
         out["mechanisms"]["integrated"] = mech_dict(im, objective_26=float(res.objective))
         out["objective_26"]["integrated"] = float(res.objective)

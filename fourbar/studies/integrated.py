@@ -29,7 +29,7 @@ length unit of the whole problem gives bitwise the same search. Without it, roun
 user's coordinates steered the starts: on a 6-pose set (mm) with 8 starts, moving the poses by
 (1000, -500) took the worst pose error from 4.97 to 220 mm (tests/test_drive_types.py). The chosen
 design is mapped back, polished on the user's own poses where it is near-exact (the rounding moved
-them by up to 6e-11 of their size), and checked, measured and reported in the user's frame.
+each coordinate by up to 6e-11 of their size), and checked, measured and reported in the user's frame.
 :func:`pose_error` measures how closely a mechanism actually reaches the prescribed poses, with
 rigid and (via :func:`fourbar.fea.deflect`) elastic links. Units: any consistent set.
 """
@@ -261,6 +261,8 @@ def integrated_synthesis(points, load_case, grashof="crank-rocker", mu_min=40.0,
                    length=length_u, bounds=zbounds, signs=(runs[k].branch, runs[k].order))
     prob = Start(user)
     check = _verify(prob, x, grashof)
+    with np.errstate(all="ignore"):          # the margins on the user's own poses decide (not the frame's)
+        ok = ok and bool(np.all(program_values(x, user, runs[k].branch, runs[k].order, VALUES)[1] >= -FEASIBILITY_TOL))
     if ok and not check.failed and opts["ftol"] > POLISH_RELATIVE * runs[k].objective / length ** 4:
         # near-exact: polished on the user's own poses (the frame's rounding moved them by ~1e-10)
         polished = run_start(polish_task(user, replace(runs[k], x=x)))
@@ -269,7 +271,8 @@ def integrated_synthesis(points, load_case, grashof="crank-rocker", mu_min=40.0,
         if check_p is not None and not check_p.failed:
             x, check = polished.x, check_p
     each = f"{len(starts)} for each of the programs {', '.join(programs)}" if len(programs) > 1 else ""
-    msg = (f"{len(feasible)} of {len(runs)} starts feasible ({n_exact} seeded from exact dyads{', ' * bool(each)}{each})"
+    seeded = f"{n_exact} seeded from exact dyads" + (" per program" if each else "")
+    msg = (f"{len(feasible)} of {len(runs)} starts feasible ({seeded}{', ' * bool(each)}{each})"
            if feasible else f"no feasible start among {len(runs)}{f' ({each})' if each else ''}; reporting the start "
            f"with {by}")
     if feasible and rejected == len(feasible):
@@ -434,8 +437,10 @@ def _finish(prob, x, ok, n, n_feas, objs, msg, check, pose_tolerance, displaceme
                 "design (inf): the load locks it up or deflects it beyond the linear model")
     if note:
         msg += f"; {note}"
-    return IntegratedResult(mech, x, fun, margins, bool(ok and not check.failed and not note and not why), n,
+    holds = bool(ok and not check.failed and not note)
+    return IntegratedResult(mech, x, fun, margins, bool(holds and not why), n,
                             n_feas, check.grashof_type, check.transmission_range, check.branch_defect,
                             check.order_defect, perr, msg, objs, pose_tolerance=tol, reached=reached,
                             worst_pose_error=worst, worst_rotation_error=rot, drive=check.drive,
-                            displacements=displacements, compensated=t.compensate, loaded_pose_error=loaded)
+                            displacements=displacements, compensated=t.compensate, loaded_pose_error=loaded,
+                            constraints_hold=holds)

@@ -22,7 +22,8 @@ class IntegratedResult:
     ``mechanism``: dict a0, a1, b0, b1; ``x`` (8,); ``objective``: eq 26; ``margins``: dict
     constraint name -> margin(s), >= 0 feasible (per-pose arrays for eqs 18/21/25, branch and
     order); ``success``: a feasible start was found *and* the independent check passed
-    (and, the poses missed, the limits hold where the mechanism is);
+    (and, the poses missed, the limits hold where the mechanism is); ``constraints_hold``: the
+    first two alone (what ``success`` was before that addition);
     ``n_starts``, ``n_feasible``; ``grashof_type``, ``transmission_angle_range`` (deg, full
     rotation), ``branch_defect``, ``order_defect``: from :class:`fourbar.kinematics.FourBar`,
     not from the constraints; ``pose_error``: :class:`PoseError`; ``message``; ``start_objectives``:
@@ -56,6 +57,7 @@ class IntegratedResult:
     displacements: str = ""
     compensated: bool = False
     loaded_pose_error: PoseError = None
+    constraints_hold: bool = None            # the constraints and the FourBar check (None: as success)
 
     @property
     def worst_loaded_pose_error(self):
@@ -85,7 +87,8 @@ class IntegratedResult:
         """JSON-ready: the mechanism as [x, y] lists, the results and the pose errors."""
         pe = self.pose_error
         return jsonable({"mechanism": self.mechanism, "x": self.x, "objective_26": self.objective,
-                         "success": self.success, "reached": self.reached, "pose_tolerance": self.pose_tolerance,
+                         "success": self.success, "constraints_hold": self.constraints_hold,
+                         "reached": self.reached, "pose_tolerance": self.pose_tolerance,
                          "worst_pose_error": self.worst_pose_error, "worst_rotation_error_deg": self.worst_rotation_error,
                          "pose_error": None if pe is None else pe.max_distance,
                          "rotation_error_deg": None if pe is None else pe.rotation_error,

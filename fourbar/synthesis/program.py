@@ -33,8 +33,9 @@ _METHODS = {m.lower(): m for m in ("SLSQP", "trust-constr", "COBYLA", "COBYQA", 
                                    "TNC", "CG", "Nelder-Mead", "Powell")}
 _CONSTRAINED = {"SLSQP", "trust-constr", "COBYLA", "COBYQA"}
 _DEFAULT_OPTIONS = {"SLSQP": {"maxiter": 200, "ftol": 1e-12}}
-#: The chosen start of a multistart (:func:`synthesize`, :func:`fourbar.integrated_synthesis`) is
-#: polished by a last SLSQP run with ``ftol=0`` when ``ftol`` (absolute, on
+#: The chosen start of a multistart run in the poses' own frame (:func:`synthesize` without bounds or
+#: held coordinates, :func:`fourbar.integrated_synthesis`) is polished on the user's poses by a last
+#: SLSQP run with ``ftol=0`` when ``ftol`` (absolute, on
 #: objective 26 / L^4) is more than this fraction of its objective: an exact or near-exact problem,
 #: where the first stop leaves the design far from what the arithmetic allows (planted problems:
 #: objective 26 from ~1e-20 to ~1e-21 length^4, pose error ~1e-13). Above it (at most 1e-8 relative
@@ -150,10 +151,10 @@ def synthesize(points, load_case=None, x0=None, bounds=None, fixed=None, method=
     -------
     SynthesisResult
         ``success`` is True only when scipy succeeded, every margin >= -1e-8 and no link is
-        degenerate: the constraints hold; and, when the poses are missed (the mechanism then sits
-        elsewhere than at the synthesis configurations), the limits hold at the configurations it
-        reaches too (:func:`fourbar.synthesis.result.infeasible_where_reached`; without ``x0``:
-        the best seeded start's). ``reached`` says whether the mechanism reaches the
+        degenerate: the constraints hold (``constraints_hold``); and, when the poses are missed (the
+        mechanism then sits elsewhere than at the synthesis configurations), the limits hold at the
+        configurations it reaches too (:func:`fourbar.synthesis.result.infeasible_where_reached`;
+        without ``x0``: the best seeded start's; not for a compensated design, judged loaded). ``reached`` says whether the mechanism reaches the
         poses (``worst_pose_error``, ``worst_rotation_error`` in degrees); a design that meets the
         constraints but misses the poses says so in its message, with the number. Limits no
         design can meet (e.g. a tiny tau_max) give success=False and a message naming the limit,
@@ -263,7 +264,7 @@ def _with_reach(res):
         from .compensation import deflection_range_note
         note = deflection_range_note(res.x, res.D, res.points[:, 1], res.load_case)
         if note:
-            res = dataclasses.replace(res, success=False, message=f"{res.message}; {note}")
+            res = dataclasses.replace(res, success=False, constraints_hold=False, message=f"{res.message}; {note}")
     if res.reached or not np.all(np.isfinite(res.x)):
         return res
     if res.success and not res.compensated:

@@ -106,7 +106,7 @@ class CanonicalFrame:
     rounded to :data:`CANONICAL_QUANTUM` of its scale (`canonical_round`): a rotation,
     translation or change of unit of the input changes them by round-off only, which the rounding
     removes (unless a number lies within round-off of a rounding boundary), so the search takes
-    bitwise the same steps. The poses move by at most 6e-11 of their size. A design found in this
+    bitwise the same steps. Each coordinate moves by at most 6e-11 of the poses' size. A design found in this
     frame is `design`'d back to the user's, where it is measured against the user's own poses."""
     centre: np.ndarray
     axes: np.ndarray
