@@ -154,9 +154,11 @@ def synthesize(points, load_case=None, x0=None, bounds=None, fixed=None, method=
         degenerate: the constraints hold (``constraints_hold``); and, when the poses are missed (the
         mechanism then sits elsewhere than at the synthesis configurations), the limits hold at the
         configurations it reaches too (:func:`fourbar.synthesis.result.infeasible_where_reached`;
-        without ``x0``: the best seeded start's; not for a compensated design, judged loaded). ``reached`` says whether the mechanism reaches the
-        poses (``worst_pose_error``, ``worst_rotation_error`` in degrees); a design that meets the
-        constraints but misses the poses says so in its message, with the number. Limits no
+        without ``x0``: the best seeded start's, solved again on the user's poses, whose ``nit``
+        and ``nfev`` are that last solve's; not for a compensated design, judged loaded).
+        ``reached`` says whether the mechanism reaches the poses (``worst_pose_error``,
+        ``worst_rotation_error`` in degrees); a design that meets the constraints but misses the
+        poses says so in its message, with the number. Limits no
         design can meet (e.g. a tiny tau_max) give success=False and a message naming the limit,
         its poses and its utilisation.
 
