@@ -204,3 +204,41 @@ def test_a_stopped_start_answers_its_last_accepted_point(monkeypatch):
             np.testing.assert_array_equal(run.x, accepted[id(s)][-1])
             assert np.isfinite(run.objective)
     assert checked >= 1
+
+
+def test_a_second_solve_left_to_the_second_phase_is_the_same_solve(monkeypatch):
+    """A start whose task leaves its second solve (with the order margins) undone reports it
+    (Run.needs_second, not feasible); run as its own task (second_solves) it gives, to the bit, the
+    answer of the start that runs both solves itself."""
+    ex = fourbar.examples.paper_example()
+    tasks = [t for t in _tasks(monkeypatch, ex.points, ex.load_case, n_starts=8, seed=3, displacements="affine")
+             if t.signs is None]
+    both = [ip.run_start(replace(t, second_solve=True)) for t in tasks]
+    first = [ip.run_start(replace(t, second_solve=False)) for t in tasks]
+    pending = [k for k, r in enumerate(first) if r.needs_second]
+    assert pending and all(not first[k].feasible for k in pending)
+    for k, r in enumerate(first):
+        if k not in pending:
+            np.testing.assert_array_equal(r.x, both[k].x)
+    second = ip.second_solves(tasks, [replace(r, objective=-np.inf) if k in pending else
+                                      replace(r, feasible=False) for k, r in enumerate(first)])
+    assert [k for k, _ in second] == pending
+    _assert_runs_equal([ip.run_start(t) for _, t in second], [both[k] for k in pending])
+
+
+def test_second_solves_are_kept_below_the_best_design_that_passes_the_check():
+    """Only first answers below the best feasible start's objective get their second solve, and a
+    feasible start that fails the independent check (passes False) sets no bar."""
+    t = ip.Task(*[None] * 10, options={})
+    x = np.arange(8.0)
+    runs = [ip.Run(x, 5.0, True, 1.0, None), ip.Run(x + 1, 3.0, False, -1.0, 1.0, needs_second=True),
+            ip.Run(x, 7.0, False, 1.0, -1.0, needs_second=True), ip.Run(x, 1.0, True, 1.0, None)]
+    tasks = [replace(t, second_solve=False)] * 4
+    fails_last = lambda task, run: run.objective != 1.0          # noqa: E731
+    second = ip.second_solves(tasks, runs, fails_last)
+    assert [k for k, _ in second] == [1]
+    task = second[0][1]
+    np.testing.assert_array_equal(task.x0, x + 1)
+    assert task.signs == (-1.0, 1.0) and task.second_solve
+    assert ip.second_solves(tasks, runs) == []                   # the degenerate 1.0 would bar both
+    assert [k for k, _ in ip.second_solves(tasks[1:3], runs[1:3])] == [0, 1]   # no feasible start: all run

@@ -33,7 +33,7 @@ each coordinate by up to 6e-11 of their size), and checked, measured and reporte
 :func:`pose_error` measures how closely a mechanism actually reaches the prescribed poses, with
 rigid and (via :func:`fourbar.fea.deflect`) elastic links. Units: any consistent set.
 """
-from dataclasses import dataclass, replace
+from dataclasses import replace
 
 import numpy as np
 
@@ -41,9 +41,9 @@ from .._progress import progress_bar
 from .._validate import number, whole_number
 from ..model.elastic import LoadCase
 from ..model.limits import utilisation_from_margins
-from ..model.kinematics import GRASHOF_SHORTEST_LINK, LINK_NAMES, FourBar, transmission_angle_from_diagonal
+from ..model.kinematics import GRASHOF_SHORTEST_LINK, LINK_NAMES
 from ..model.poses import choose_displacements, displacements_kind, pose_size, validate_points
-from ..synthesis.seeds import DEGENERATE_LINK, CanonicalFrame, pose_frame, rank_key, seed_designs, starting_designs
+from ..synthesis.seeds import CanonicalFrame, pose_frame, rank_key, seed_designs, starting_designs
 from ..synthesis import kernels
 from ..synthesis.arguments import check_options
 from ..synthesis.objective import CONSTRAINT_NAMES
@@ -51,11 +51,12 @@ from ..synthesis.compensation import deflection_range_note
 from ..synthesis.compensation_kernels import program_objective
 from ..synthesis.program import DEFAULT_POSE_TOLERANCE, POLISH_RELATIVE, _compensate  # noqa: F401
 from .integrated_program import (FEASIBILITY_TOL, MU_MARGIN, Start, Task, _collinear_passed,  # noqa: F401
-                                 _objective, polish_task, program_values, run_start)
+                                 _objective, polish_task, program_values, run_start, second_solves)
 from ..synthesis.lockstep import VALUES
 from .integrated_lockstep import run_starts
 from ..model.reach import PoseError, pose_error  # noqa: F401  (fourbar.integrated.pose_error)
-from .integrated_result import DRIVES, IntegratedResult, loaded_pose_errors
+from .integrated_result import DRIVES, IntegratedResult, loaded_pose_errors  # noqa: F401  (DRIVES: a name of this module)
+from .integrated_check import PATH_SAMPLES, _degenerate, _verify  # noqa: F401
 from ..synthesis.result import infeasible_where_reached
 
 __all__ = ["PoseError", "IntegratedResult", "pose_error", "integrated_synthesis", "FEASIBILITY_TOL"]
@@ -114,20 +115,38 @@ def _starts(pts, D, n_starts, seed, bounds):
     return X, n_exact
 
 
+def _passes(task, run):
+    """Whether a start's design passes the independent FourBar check (`_verify`)."""
+    return not _verify(Start(replace(task, signs=(run.branch, run.order))), run.x, task.grashof).failed
+
+
 def _run_all(tasks, executor, progress, what):
-    """The `Run` of every task: whole starts mapped by the executor, else all in lock-step
-    (:func:`fourbar.studies.integrated_lockstep.run_starts`); a progress bar over the finished starts."""
-    bar = progress_bar(len(tasks), progress, what, unit="start")
+    """(The `Run` of every task, the number of second solves skipped): whole starts mapped by the
+    executor, else all in lock-step (:func:`fourbar.studies.integrated_lockstep.run_starts`); first
+    every start's first solve, then the second solves still worth running
+    (:func:`fourbar.studies.integrated_program.second_solves`), in the same way; a progress bar over
+    the finished solves."""
+    bar = progress_bar(len(tasks), progress, what, unit="solve")
     tick = None if bar is None else (lambda: bar.update(1))
-    try:
+
+    def run(batch):
         if executor is None:
-            return run_starts(tasks, on_done=tick)
-        runs = []
-        for run in executor.map(run_start, tasks):
-            runs.append(run)
+            return run_starts(batch, on_done=tick)
+        out = []
+        for r in executor.map(run_start, batch):
+            out.append(r)
             if tick:
                 tick()
-        return runs
+        return out
+    try:
+        runs = run([replace(t, second_solve=False) for t in tasks])
+        second = second_solves(tasks, runs, _passes)
+        if bar is not None and second:
+            bar.total += len(second)
+            bar.refresh()
+        for (k, _), r in zip(second, run([t for _, t in second])):
+            runs[k] = r
+        return runs, sum(r.needs_second for r in runs)
     finally:
         if bar is not None:
             bar.close()
@@ -167,10 +186,12 @@ def integrated_synthesis(points, load_case, grashof="crank-rocker", mu_min=40.0,
         Bounds of the design coordinates (user's axes). Default: the poses' centroid +- 5 times
         their largest half-extent, along their principal axes (rotates and scales with the problem).
     executor : concurrent.futures.Executor-like, optional
-        Its ``.map`` runs whole starts (a ProcessPoolExecutor, or a ``dask.distributed``
-        ``Client.get_executor()``). Default: all the starts in lock-step in this process (one
-        vectorized evaluation of the program per SLSQP step for all of them; the same answer
-        as one start after another, :func:`fourbar.studies.integrated_lockstep.run_starts`).
+        Its ``.map`` runs the starts (a ProcessPoolExecutor, or a ``dask.distributed``
+        ``Client.get_executor()``): one map for their first solves, one for the second solves
+        worth running (with the order margins, :func:`fourbar.studies.integrated_program.second_solves`).
+        Default: all the starts in lock-step in this process (one vectorized evaluation of the
+        program per SLSQP step for all of them; the same answer as one start after another,
+        :func:`fourbar.studies.integrated_lockstep.run_starts`).
     order : bool
         Also constrain the order of the poses along the input's motion and require no order defect.
     margin : float
@@ -234,7 +255,7 @@ def integrated_synthesis(points, load_case, grashof="crank-rocker", mu_min=40.0,
     starts, n_exact = _starts(P, D, n_starts, seed, b)
     tasks = [Task(P, D, lc, x0, zbounds, program, (mu_min, mu_max), margin, length, bool(order), opts,
                   centre=centre, rotation=rotation, compensate=compensate) for program in programs for x0 in starts]
-    runs = _run_all(tasks, executor, progress, f"integrated synthesis ({', '.join(programs)})")
+    runs, skipped = _run_all(tasks, executor, progress, f"integrated synthesis ({', '.join(programs)})")
     feasible = sorted((k for k, r in enumerate(runs) if r.feasible),   # exact solutions tie: the more compact
                       key=lambda k: rank_key(runs[k].objective, runs[k].x, length))      # first (rank_key)
     objs = np.array([runs[k].objective for k in feasible]) * frame.size ** 4              # in the user's unit
@@ -275,6 +296,9 @@ def integrated_synthesis(points, load_case, grashof="crank-rocker", mu_min=40.0,
     msg = (f"{len(feasible)} of {len(runs)} starts feasible ({seeded}{', ' * bool(each)}{each})"
            if feasible else f"no feasible start among {len(runs)}{f' ({each})' if each else ''}; reporting the start "
            f"with {by}")
+    if skipped:
+        msg += (f"; {skipped} start{'s' * (skipped > 1)} not solved again with the order margins (without them already "
+                "above the best feasible start)")
     if feasible and rejected == len(feasible):
         msg += f"; all failed the FourBar check, the best with: {', '.join(check.failed)}"
     elif feasible and rejected:
@@ -296,84 +320,6 @@ def _fallback(runs, tasks):
             c = program_values(r.x, t, r.branch, r.order, VALUES)[1]
         worst.append(-float(np.min(c)) if np.all(np.isfinite(c)) else np.inf)
     return [int(np.argmin(worst))], "the smallest violation (no start's objective can be evaluated)"
-
-
-@dataclass(frozen=True, eq=False)
-class _Check:
-    """The independent FourBar check of a design: ``fourbar`` (None if invalid), its Grashof type,
-    ``drive`` (:data:`DRIVES`: the input turned through a full turn, or over part of a turn
-    through the poses), the transmission-angle range (deg) over that motion, branch and order
-    defects, and the names of the failed checks."""
-    fourbar: object
-    grashof_type: str
-    transmission_range: tuple
-    branch_defect: bool
-    order_defect: bool
-    failed: tuple
-    drive: str = ""
-
-
-#: Angles per step between poses at which a rocking input's motion is re-checked.
-PATH_SAMPLES = 64
-
-
-def _motion_used(fb, theta, branch, direction):
-    """Crank angles along the motion from the first pose through the poses in order to the last
-    (each step turned in ``direction``, +1 counter-clockwise), ``PATH_SAMPLES`` per step."""
-    th = np.asarray(theta, float)
-    steps = np.mod(direction * np.diff(th), 2 * np.pi)
-    path = [th[j] + direction * np.linspace(0.0, steps[j], PATH_SAMPLES) for j in range(len(steps))]
-    return np.concatenate(path) if path else th
-
-
-def _degenerate(fb, task):
-    """A message if a link is shorter than DEGENERATE_LINK times the poses' RMS size (no four-bar
-    to build: e.g. both fixed pivots on one point), else ""."""
-    size = pose_frame(task.points)[3]
-    short = [f"{k} {v:.3g}" for k, v in fb.link_lengths.items() if v < DEGENERATE_LINK * size]
-    return f"degenerate design ({', '.join(short)} shorter than {DEGENERATE_LINK:g} x the poses' size)" if short else ""
-
-
-def _verify(prob, x, grashof, tol=1e-6):
-    """Check ``x`` with FourBar against the conditions of ``prob``'s task (tol in degrees)."""
-    t = prob.task
-    try:
-        fb = FourBar(x[0:2], x[2:4], x[4:6], x[6:8], coupler_points=t.points[0])
-    except ValueError as exc:
-        return _Check(None, "invalid", (np.nan, np.nan), True, True, (f"invalid mechanism: {exc}",))
-    gtype = fb.grashof_type
-    degenerate = _degenerate(fb, t)
-    if t.grashof in ("crank-rocker", "double-crank"):
-        drive = DRIVES[0]
-        lo, hi = fb.transmission_angle_range()
-        ca = fb.crank_angles(t.D)
-        checks = {"grashof type": gtype == t.grashof, "transmission range": lo >= t.mu[0] - tol and hi <= t.mu[1] + tol,
-                  "branch defect": not ca.branch_defect, "order defect": not (t.order and ca.order_defect),
-                  degenerate or "not degenerate": not degenerate}
-        return _Check(fb, gtype, (lo, hi), ca.branch_defect, ca.order_defect,
-                      tuple(k for k, v in checks.items() if not v), drive)
-    drive = DRIVES[1]
-    # a rocking input: on the mechanism's own branch, along the motion used
-    ca = fb.crank_angles(t.D, branch=fb.branch if fb.branch != 0 else None)
-    direction = prob.s_order if prob.s_order is not None else (1.0 if np.mod(np.diff(ca.theta), 2 * np.pi).sum()
-                                                                <= np.mod(-np.diff(ca.theta), 2 * np.pi).sum() else -1.0)
-    path = _motion_used(fb, ca.theta, ca.branch[0], direction)
-    asm = fb.assemble(path, branch=int(ca.branch[0]), check=False)
-    assembled = bool(np.all(asm.assembled))
-    L = fb.link_lengths
-    d = np.linalg.norm(asm.a1 - fb.b0, axis=-1)
-    near, far = _collinear_passed(x, t.D, direction)       # the exact extremes, where the motion passes them
-    d = np.concatenate([d, [abs(L["ground"] - L["crank"])] if near else [], [L["ground"] + L["crank"]] if far else []])
-    with np.errstate(invalid="ignore"):
-        mu = transmission_angle_from_diagonal(L["coupler"], L["follower"], d)
-    lo, hi = (float(np.nanmin(mu)), float(np.nanmax(mu))) if assembled else (np.nan, np.nan)
-    checks = {"passes no toggle between the poses": assembled,
-              "transmission range over the motion used": assembled and lo >= t.mu[0] - tol and hi <= t.mu[1] + tol,
-              "branch defect": not ca.branch_defect, "order defect": not (t.order and ca.order_defect),
-              "reaches every pose on its branch": bool(np.all(np.isfinite(ca.residual))),
-              degenerate or "not degenerate": not degenerate}
-    return _Check(fb, gtype, (lo, hi), ca.branch_defect, ca.order_defect, tuple(k for k, v in checks.items() if not v),
-                  drive)
 
 
 def _finish(prob, x, ok, n, n_feas, objs, msg, check, pose_tolerance, displacements):

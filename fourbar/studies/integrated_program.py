@@ -33,10 +33,16 @@ after another (tests/test_integrated_lockstep.py). A stuck start stops early
 (:mod:`fourbar.studies.integrated_stops`): after three iterations in a row whose line search ran
 out of trials, or when its violation has stalled at >= 1 for 100 iterations. On the paper's
 example (in the poses' own frame, where every search runs) this cuts the lock-step rounds from
-2,372 to 585 and the SLSQP iterations from 3,993 to 3,042, with the same best design
+2,370 to 396 and the SLSQP iterations from 2,932 to 2,192, with the same best design
 (benchmarks/bench_integrated.py, tests/test_integrated_lockstep.py); so, when the rules were chosen,
 on every problem of benchmarks/problems with each drive type and 64 starts, run with and without
-them.
+them. (Those counts are with the second solves in a phase of their own, :func:`second_solves`;
+before it, the rounds were 2,372 and 585, the iterations 3,993 and 3,042.)
+
+Every start first runs its first solve (its task with ``second_solve`` False, all the starts
+together); then the second solves worth running (:func:`second_solves`: those whose first answer
+is below the best feasible design that passes the independent check) run as tasks of their own,
+together; with an executor, each phase is one ``map``.
 """
 from dataclasses import dataclass, replace
 
@@ -80,6 +86,7 @@ class Task:
     rotation: np.ndarray = None
     compensate: bool = False                 # the deflection-compensated objective (compensation_kernels)
     line_search_stop: bool = True            # `_Stall`'s line-search rule (off for the polish run)
+    second_solve: bool = True                # False: a needed second solve is left to `second_solves`
 
     def to_z(self, x):
         """Nondimensional variables of the design x (module notes)."""
@@ -92,12 +99,15 @@ class Task:
 @dataclass(frozen=True, eq=False)
 class Run:
     """Outcome of one start: design ``x``, objective 26, whether every margin holds, and the
-    branch and order signs it was solved with (``order`` None: not constrained)."""
+    branch and order signs it was solved with (``order`` None: not constrained); ``needs_second``:
+    its task left the second solve (with the order margins, in the direction ``order``) undone,
+    and ``x`` (not feasible) is the first solve's answer."""
     x: np.ndarray
     objective: float
     feasible: bool
     branch: float
     order: float
+    needs_second: bool = False
 
 
 @dataclass(frozen=True, eq=False)
@@ -250,7 +260,8 @@ def _now(steps):
 class Start:
     """One start (module notes). With ``task.order``, the first solve leaves the order out; if its
     answer meets the order margins in neither turning direction, a second solve from it adds them
-    in the direction closer to feasible (a crank may turn either way). `steps` is the start as a
+    in the direction closer to feasible (a crank may turn either way): in this start, or, when
+    its task has ``second_solve`` False, as a task of its own (`second_solves`). `steps` is the start as a
     generator: with ``lockstep`` (set by `run_starts`) its SLSQP runs are
     :func:`fourbar.synthesis.lockstep.slsqp_steps` and it yields each point at which it needs the
     program to the lock-step runner (:func:`fourbar.synthesis.lockstep.run_steps`), which evaluates
@@ -269,6 +280,7 @@ class Start:
             self.s_branch, self.s_order = task.signs
         self.x, self.ok, self.nit, self.n_solves, self.n_trials = self.x0, False, 0, 0, 0
         self.lockstep, self.on_done, self._vkey, self._dkey, self._accepted = False, None, None, None, None
+        self.pending = False                     # a second solve needed and left undone (`Run.needs_second`)
         self._dxdz = task.length * task.rotation                 # x = c + L R z
 
     def margins(self, x, s_order=False, part=None):
@@ -357,7 +369,10 @@ class Start:
         generator (class notes); returns its `Run`, calling ``on_done()`` (if set) at the end."""
         self.x, self.ok = yield from self._slsqp(self.x0)
         if (yield from self._needs_second()):
-            self.x, self.ok = yield from self._slsqp(self.x)
+            if self.task.second_solve:
+                self.x, self.ok = yield from self._slsqp(self.x)
+            else:
+                self.ok, self.pending = False, True
         if self.on_done is not None:
             self.on_done()
         return self.run()
@@ -370,7 +385,7 @@ class Start:
         stopped start's design may lock up under the load: no NaN, no warning)."""
         with np.errstate(all="ignore"):
             f = float(_objective(self.x, self.task, 0))
-        return Run(self.x, f if np.isfinite(f) else float("inf"), self.ok, self.s_branch, self.s_order)
+        return Run(self.x, f if np.isfinite(f) else float("inf"), self.ok, self.s_branch, self.s_order, self.pending)
 
     def solve(self):
         """The start's `Run`, its solves one after another, evaluated directly (as in lock-step,
@@ -382,6 +397,23 @@ class Start:
 def run_start(task):
     """Module-level (picklable) worker: one `Task` -> its `Run`."""
     return Start(task).solve()
+
+
+def second_solves(tasks, runs, passes=None):
+    """The second solves (with the order margins) left undone by starts whose tasks have
+    ``second_solve`` False, that are still worth running: ``[(k, task)]`` for each start k whose
+    first solve, without the order margins, ended below the best objective 26 of the feasible
+    starts whose designs pass ``passes(task, run)`` (the independent check: a design that meets
+    the margins but fails it, e.g. a degenerate one, sets no bar). A second solve adds constraints
+    to the first's program and starts at its answer; on the 21 problem/drive cases of
+    benchmarks/problems, when this was chosen, every best design came from a start that this
+    keeps, and 13 % of the SLSQP steps went, 28 % on the paper's example. Each task is the
+    start's, from its first answer, with its signs held: the very same solve as the start would
+    have run (`Start.steps`)."""
+    feasible = sorted((k for k, r in enumerate(runs) if r.feasible), key=lambda k: runs[k].objective)
+    best = next((runs[k].objective for k in feasible if passes is None or passes(tasks[k], runs[k])), np.inf)
+    return [(k, replace(tasks[k], x0=r.x, signs=(r.branch, r.order), second_solve=True))
+            for k, r in enumerate(runs) if r.needs_second and r.objective < best]
 
 
 def polish_task(task, run):

@@ -42,15 +42,18 @@ class _Stall:
       best is 3.17, reached by 14 other starts, as before). On every problem of
       benchmarks/problems, with each drive type, the best design was the same (to rounding, for
       the exact ones: objective 26 below 1e-16). In the poses' own frame
-      (:class:`fourbar.synthesis.seeds.CanonicalFrame`) it cuts the paper's rounds from 1,209 to
-      585, with the same best design; 33 starts end feasible, not 40.
+      (:class:`fourbar.synthesis.seeds.CanonicalFrame`) it cut the paper's rounds from 1,209 to
+      585, with the same best design; 33 starts end feasible, not 40 (with the second solves in a
+      phase of their own, :func:`fourbar.studies.integrated_program.second_solves`: from 1,207 to
+      396; 16 feasible, not 19).
     - **violation**: the worst violation at the iterates has not improved by 1 % for
       ``STALL_ITERATIONS`` iterations while it is at least ``STALL_VIOLATION``. Such a start ends
       infeasible anyway (starts at violations >= 2e4, a lock-up, ``integrated_program._LOCKED``, running to maxiter
       = 300). One paper start (objective 205, not the best 3.17) stalled for 156 iterations at a
       violation >= 1 and still ended feasible, so it was lost; with the line-search rule this rule
       stopped no start of the paper's example (1 without it). In the poses' own frame, without
-      the line-search rule, it cuts the rounds from 2,372 to 1,209.
+      the line-search rule, it cut the rounds from 2,372 to 1,209 (2,370 to 1,207 with the second
+      solves in a phase of their own).
 
     Both depend on the start's own iterates only, so lock-step and one start after another agree.
     A stopped start answers the last point SLSQP accepted
