@@ -209,13 +209,14 @@ def _solve_rigid_coupler(a1, q, b1, elements, labels, supports, f, joint_model):
         T[..., i, cp] = 1.0
     K = assemble(n, [elements["crank"], elements["follower"]])
     K = np.broadcast_to(K, batch + (n, n))
-    Kr = np.einsum("...ji,...jk,...kl->...il", T, K, T)
-    fr = np.einsum("...ji,...j->...i", T, f)
+    Tt = np.swapaxes(T, -1, -2)            # T^T K T as matrix products (a 3-operand einsum: 30x slower)
+    Kr = Tt @ K @ T
+    fr = (Tt @ f[..., None])[..., 0]
     supports_r = [keep.index(i) for i in supports if i in keep]
     labels_r = [labels[i] for i in keep] + ["coupler.u", "coupler.v", "coupler.phi"]
     Ur, _, rcond = solve(Kr, fr, supports_r, labels_r, hint=f" [{joint_model} joint model, rigid coupler]")
-    U = np.einsum("...ij,...j->...i", T, Ur)
-    R = np.einsum("...ij,...j->...i", K, U) - f
+    U = (T @ Ur[..., None])[..., 0]
+    R = (K @ U[..., None])[..., 0] - f
     R[..., [i for i in range(n) if i not in supports]] = 0.0
     return U, R, rcond, K
 

@@ -115,12 +115,24 @@ def _starts(pts, D, n_starts, seed, bounds):
     return X, n_exact
 
 
-def _passes(task, run):
-    """Whether a start's design passes the independent FourBar check (`_verify`)."""
-    return not _verify(Start(replace(task, signs=(run.branch, run.order))), run.x, task.grashof).failed
+class _Checks:
+    """The independent FourBar check (`_verify`) of the starts' designs, each made once:
+    ``of(task, run)`` -> (the start's program with the run's signs, the check)."""
+
+    def __init__(self):
+        self.done = {}
+
+    def of(self, task, run):
+        if id(run) not in self.done:          # the run is kept with its check: its id stays its own
+            prob = Start(replace(task, signs=(run.branch, run.order)))
+            self.done[id(run)] = (run, prob, _verify(prob, run.x, task.grashof))
+        return self.done[id(run)][1:]
+
+    def passes(self, task, run):
+        return not self.of(task, run)[1].failed
 
 
-def _run_all(tasks, executor, progress, what):
+def _run_all(tasks, executor, progress, what, checks):
     """(The `Run` of every task, the number of second solves skipped): whole starts mapped by the
     executor, else all in lock-step (:func:`fourbar.studies.integrated_lockstep.run_starts`); first
     every start's first solve, then the second solves still worth running
@@ -140,7 +152,7 @@ def _run_all(tasks, executor, progress, what):
         return out
     try:
         runs = run([replace(t, second_solve=False) for t in tasks])
-        second = second_solves(tasks, runs, _passes)
+        second = second_solves(tasks, runs, checks.passes)
         if bar is not None and second:
             bar.total += len(second)
             bar.refresh()
@@ -251,19 +263,22 @@ def integrated_synthesis(points, load_case, grashof="crank-rocker", mu_min=40.0,
     P, lc = frame.points(pts), frame.load_case(load_case)
     D = choose_displacements(P, displacements_kind(d_note))[0]
     b = None if user_bounds is None else frame.bounds(user_bounds)
-    centre, rotation, length, zbounds = _frame(P, b)
+    # in that frame the design coordinates are the variables (origin at the centroid, the principal
+    # axes, the poses' size 1): the box of `_frame` about the origin, or the user's bounds converted
+    length = 1.0
+    xbounds = _frame(P, None)[3] if b is None else tuple(map(tuple, b))
     starts, n_exact = _starts(P, D, n_starts, seed, b)
-    tasks = [Task(P, D, lc, x0, zbounds, program, (mu_min, mu_max), margin, length, bool(order), opts,
-                  centre=centre, rotation=rotation, compensate=compensate) for program in programs for x0 in starts]
-    runs, skipped = _run_all(tasks, executor, progress, f"integrated synthesis ({', '.join(programs)})")
+    tasks = [Task(P, D, lc, x0, xbounds, program, (mu_min, mu_max), margin, length, bool(order), opts,
+                  compensate=compensate) for program in programs for x0 in starts]
+    checks = _Checks()
+    runs, skipped = _run_all(tasks, executor, progress, f"integrated synthesis ({', '.join(programs)})", checks)
     feasible = sorted((k for k, r in enumerate(runs) if r.feasible),   # exact solutions tie: the more compact
                       key=lambda k: rank_key(runs[k].objective, runs[k].x, length))      # first (rank_key)
     objs = np.array([runs[k].objective for k in feasible]) * frame.size ** 4              # in the user's unit
     fallback, by = _fallback(runs, tasks)
 
     def checked(k):
-        prob = Start(replace(tasks[k], signs=(runs[k].branch, runs[k].order)))
-        return prob, runs[k].x, _verify(prob, runs[k].x, grashof)
+        return (checks.of(tasks[k], runs[k])[0], runs[k].x, checks.of(tasks[k], runs[k])[1])
 
     rejected, check = 0, None
     for k in feasible or fallback:       # the best feasible start that also passes the FourBar check

@@ -89,10 +89,15 @@ class Task:
     second_solve: bool = True                # False: a needed second solve is left to `second_solves`
 
     def to_z(self, x):
-        """Nondimensional variables of the design x (module notes)."""
+        """Nondimensional variables of the design x (module notes); without a frame (``centre``
+        None) the design itself (a copy)."""
+        if self.centre is None:
+            return np.array(x, float)
         return self.rotation.T @ (np.asarray(x, float) - self.centre) / self.length
 
     def to_x(self, z):
+        if self.centre is None:
+            return np.array(z, float)
         return self.centre + self.length * (self.rotation @ np.asarray(z, float))
 
 
@@ -269,8 +274,8 @@ class Start:
     directly (`solve`)."""
 
     def __init__(self, task):
-        if task.centre is None:              # no frame given: the identity (the variables are x)
-            task = replace(task, centre=np.zeros(8), rotation=np.eye(8), length=1.0)
+        if task.centre is None:              # no frame given: the variables are x (length 1)
+            task = replace(task, length=1.0)
         self.task = task
         self.q, self.x0 = task.points[:, 1], np.asarray(task.x0, float)
         if task.signs is None:
@@ -281,7 +286,7 @@ class Start:
         self.x, self.ok, self.nit, self.n_solves, self.n_trials = self.x0, False, 0, 0, 0
         self.lockstep, self.on_done, self._vkey, self._dkey, self._accepted = False, None, None, None, None
         self.pending = False                     # a second solve needed and left undone (`Run.needs_second`)
-        self._dxdz = task.length * task.rotation                 # x = c + L R z
+        self._dxdz = None if task.centre is None else task.length * task.rotation       # x = c + L R z
 
     def margins(self, x, s_order=False, part=None):
         """`selection_margins` at ``x`` with this start's signs (or the order sign ``s_order``);
@@ -309,7 +314,7 @@ class Start:
             self._vkey, self._vval = np.array(z), (float(row[0]), row[-2 if part == BOTH else 1])
         if part != VALUES:
             g, J = row if part == DERIVATIVES else row[1::2]
-            self._dkey, self._dval = np.array(z), (g @ self._dxdz, J @ self._dxdz)
+            self._dkey, self._dval = np.array(z), (g, J) if self._dxdz is None else (g @ self._dxdz, J @ self._dxdz)
 
     def _values(self, z):
         yield from self._asked(z, VALUES)
