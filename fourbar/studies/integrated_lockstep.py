@@ -22,9 +22,12 @@ def _program_key(start):
     program) the order margins come last and nothing else depends on the order sign, so starts with
     and without them share it too (`_evaluate_rows` drops them where not asked for); for a rocking
     input the transmission rows depend on it, so those starts are kept apart."""
-    t = start.task
-    return (id(t.points), id(t.D), id(t.load_case), t.grashof, t.mu, t.margin, t.length,
-            t.grashof not in GRASHOF_MARGINS and start.s_order is None)
+    base = start.__dict__.get("_program_key")              # the task's part, made once per start
+    if base is None:
+        t = start.task
+        base = start._program_key = (id(t.points), id(t.D), id(t.load_case), t.grashof, t.mu, t.margin, t.length,
+                                     t.grashof not in GRASHOF_MARGINS)
+    return base + (base[-1] and start.s_order is None,)
 
 
 def _evaluate_rows(starts):
@@ -46,11 +49,14 @@ def _evaluate_rows(starts):
                 np.array([1.0 if o is None else o for o in orders])         # any sign where dropped
             vals = program_values(X[ks], group[0].task, np.array([s.s_branch for s in group]), s_order,
                                   BOTH if both else VALUES)
+            if s_order is None or None not in orders:      # every row as computed: split in one go
+                for k, row in zip(ks, zip(*vals)):
+                    rows[k] = (row[1], row[3]) if parts[k] == DERIVATIVES else row
+                continue
             drop = -len(group[0].task.points)                # the order margins: N - 1 steps, the total
             cut = (1,) if len(vals) == 2 else (2, 3)                  # the margins (and Jacobian rows)
             for j, (k, o) in enumerate(zip(ks, orders)):
-                row = [v[j][:drop] if o is None and s_order is not None and i in cut else v[j]
-                       for i, v in enumerate(vals)]
+                row = [v[j][:drop] if o is None and i in cut else v[j] for i, v in enumerate(vals)]
                 rows[k] = (row[1], row[3]) if parts[k] == DERIVATIVES else tuple(row)
         return rows
     return evaluate

@@ -299,9 +299,10 @@ class Start:
         Derivatives at a point without values there come with the values (so the values cache always
         holds the last point evaluated, which `_Stall` reads). A generator: in lock-step it yields
         ``(x, part)`` to the runner."""
-        if lockstep.same(z, self._vkey if part == VALUES else self._dkey):
+        zl = z.tolist()                      # the keys: lists of floats (`lockstep.same`'s comparison)
+        if zl == (self._vkey if part == VALUES else self._dkey):
             return
-        if part == DERIVATIVES and not lockstep.same(z, self._vkey):
+        if part == DERIVATIVES and zl != self._vkey:
             part = BOTH
         elif part == VALUES:
             self.n_trials += 1
@@ -311,10 +312,10 @@ class Start:
         if len(row) == 4:                    # the runner may give all four (`_evaluate_rows`)
             part = BOTH
         if part != DERIVATIVES:
-            self._vkey, self._vval = np.array(z), (float(row[0]), row[-2 if part == BOTH else 1])
+            self._vkey, self._vval = zl, (float(row[0]), row[-2 if part == BOTH else 1])
         if part != VALUES:
             g, J = row if part == DERIVATIVES else row[1::2]
-            self._dkey, self._dval = np.array(z), (g, J) if self._dxdz is None else (g @ self._dxdz, J @ self._dxdz)
+            self._dkey, self._dval = zl, (g, J) if self._dxdz is None else (g @ self._dxdz, J @ self._dxdz)
 
     def _values(self, z):
         yield from self._asked(z, VALUES)

@@ -11,7 +11,6 @@ import warnings
 
 import numpy as np
 
-from ..synthesis import lockstep
 
 __all__ = ["LINE_SEARCH_TRIALS", "LINE_SEARCH_FAILURES", "STALL_ITERATIONS", "STALL_VIOLATION"]
 
@@ -69,7 +68,7 @@ class _Stall:
         self.failures = self.failures + 1 if trials >= LINE_SEARCH_TRIALS else 0
         if self.failures >= LINE_SEARCH_FAILURES and s.task.line_search_stop:
             raise StopIteration
-        if not lockstep.same(zk, s._vkey):
+        if zk.tolist() != s._vkey:                   # the start's key of its last values (a list)
             return                                   # not evaluated here (never so far): no verdict
         worst = -float(np.min(s._vval[1]))
         if worst < self.best * 0.99:
