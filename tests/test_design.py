@@ -306,6 +306,7 @@ def test_euler_buckling_without_a_yield_strength_says_when_it_holds():
     stress = np.nanmax(des.loads.buckling_load) / (np.pi * 8.0 ** 2 / 4)
     text = des.summary()
     assert f"critical stress P_cr/A up to {stress:.4g} MPa" in text and f"exceeds {2 * stress:.4g} MPa" in text
+    assert "; synthesis (lengths in mm): " in text           # the synthesis's own numbers are in the poses' unit
     lcy = lc.replace(yield_strength=250.0)
     assert "Euler's load" not in fourbar.design.make_design(pts, lcy, mu_min=20, mu_max=160, n_starts=4,
                                                             units="mm").summary()
@@ -317,3 +318,23 @@ def test_poses_that_are_no_rigid_motions_are_named_by_file_and_row(tmp_path, cap
     assert main(["design", str(src), "--starts", "2"]) == 2
     err = capsys.readouterr().err
     assert str(src) in err and "pose(s) [2] (row 4) are not rigid motions" in err, err
+
+
+def test_a_designs_json_reads_back_as_its_pose_file(tmp_path, capsys):
+    """The JSON a design writes is a pose file too: its prescribed poses and its length unit, so the
+    design runs again from its own record and finds the same mechanism."""
+    src = _write_xya_csv(tmp_path / "p.csv", _planted_points())
+    first, again = tmp_path / "d.json", tmp_path / "again.json"
+    args = ["--units", "mm", "--starts", "4", "--mu-min", "20", "--mu-max", "160"]
+    assert main(["design", str(src), *args, "--json", str(first)]) == 0
+    pf = read_poses(first)
+    np.testing.assert_array_equal(pf.points, read_poses(src).points)
+    assert pf.units == "mm"
+    assert main(["design", str(first), "--starts", "4", "--mu-min", "20", "--mu-max", "160", "--json", str(again)]) == 0
+    a, b = json.loads(first.read_text()), json.loads(again.read_text())
+    assert a["mechanism"] == b["mechanism"] and b["units"]["length"] == "mm"
+    bad = tmp_path / "bad.json"
+    bad.write_text(json.dumps({**a, "points": [[1, 2]]}))
+    with pytest.raises(PoseFileError, match="a design's 'points'"):
+        read_poses(bad)
+    capsys.readouterr()

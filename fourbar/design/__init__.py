@@ -121,7 +121,7 @@ class Design:
         if not self.ok and not fails and self.loads is not None and self.loads.note:
             fails.append(self.loads.note)              # e.g. a pose where the mechanism locks up
         verdict = "meets everything" if self.ok else "does NOT meet everything: " + "; ".join(fails)
-        lines.append(f"verdict: {verdict}; synthesis: {self.message}")
+        lines.append(f"verdict: {verdict}; synthesis{f' (lengths in {L})' if L else ''}: {self.message}")
         return "\n".join(lines)
 
     def to_dict(self):

@@ -13,7 +13,9 @@ Two layouts, in CSV (a header row names the columns) or JSON:
 CSV: one pose per row, a header naming the columns (any order, case-insensitive, extra columns
 ignored); lines starting with ``#`` are comments, and a comment ``# units: mm`` (first word) names
 the length unit; rows are numbered by their line in the file. JSON: a list of objects with those
-keys, or an object ``{"poses": [...], "units": "mm"}``.
+keys, or an object ``{"poses": [...], "units": "mm"}``; or the JSON a design wrote
+(``python -m fourbar design ... --json OUT``): its prescribed poses (``points``, p, q, r) and its
+length unit, so a design can be run again from its own record.
 Every problem raises :class:`PoseFileError` (a ValueError) naming the file, the row and the
 column.
 """
@@ -106,15 +108,30 @@ def _rows_json(path):
     units = ""
     if isinstance(data, dict):
         units = data.get("units", "")
+        design = "poses" not in data and "points" in data and "mechanism" in data
+        if design and isinstance(units, dict):         # a design's record: its length unit
+            units = units.get("length", "")
         if not isinstance(units, str):
             raise PoseFileError(f"{path}: 'units' must be a string such as \"mm\", got {units!r}")
-        data = data.get("poses")
+        data = _design_rows(path, data["points"]) if design else data.get("poses")
     if not isinstance(data, list) or not all(isinstance(r, dict) for r in data):
         raise PoseFileError(f"{path}: expected a list of pose objects, or {{\"poses\": [...]}}; each pose an object "
                             f"with keys {', '.join(XYA_COLUMNS)} or {', '.join(POINT_COLUMNS)}")
     rows = [(k + 1, {str(key).strip().lower(): v for key, v in r.items()}) for k, r in enumerate(data)]
     header = list(rows[0][1]) if rows else []
     return header, rows, units
+
+
+def _design_rows(path, points):
+    """The poses of a design's JSON record (its ``points``: N poses of p, q, r) as pose objects."""
+    try:
+        P = np.asarray(points, dtype=object)
+        ok = P.ndim == 3 and P.shape[1:] == (3, 2)
+    except ValueError:
+        ok = False
+    if not ok:
+        raise PoseFileError(f"{path}: a design's 'points' must be a list of poses, each [p, q, r] as [x, y] pairs")
+    return [dict(zip(POINT_COLUMNS, (c for pt in pose for c in pt))) for pose in P.tolist()]
 
 
 def _number(path, lineno, col, value, unit_row="row"):

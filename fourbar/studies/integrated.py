@@ -49,7 +49,7 @@ from ..synthesis.arguments import check_options
 from ..synthesis.objective import CONSTRAINT_NAMES
 from ..synthesis.compensation import deflection_range_note
 from ..synthesis.compensation_kernels import program_objective
-from ..synthesis.program import DEFAULT_POSE_TOLERANCE, POLISH_RELATIVE, _compensate  # noqa: F401
+from ..synthesis.program import DEFAULT_POSE_TOLERANCE, POLISH_RELATIVE, _compensate, near_exact  # noqa: F401
 from .integrated_program import (FEASIBILITY_TOL, MU_MARGIN, Start, Task, _collinear_passed,  # noqa: F401
                                  _objective, polish_task, program_values, run_start, second_solves)
 from ..synthesis.lockstep import VALUES
@@ -299,7 +299,7 @@ def integrated_synthesis(points, load_case, grashof="crank-rocker", mu_min=40.0,
     check = _verify(prob, x, grashof)
     with np.errstate(all="ignore"):          # the margins on the user's own poses decide (not the frame's)
         ok = ok and bool(np.all(program_values(x, user, runs[k].branch, runs[k].order, VALUES)[1] >= -FEASIBILITY_TOL))
-    if ok and not check.failed and opts["ftol"] > POLISH_RELATIVE * runs[k].objective / length ** 4:
+    if ok and not check.failed and near_exact(opts["ftol"], runs[k].objective / length ** 4):
         # near-exact: polished on the user's own poses (the frame's rounding moved them by ~1e-10)
         polished = run_start(polish_task(user, replace(runs[k], x=x)))
         check_p = _verify(prob, polished.x, grashof) if polished.feasible and \

@@ -19,12 +19,15 @@ generated code (:mod:`fourbar._generated.kinematic_constraints`, derived in
 - order (once a direction s is chosen): ``s * sine > 0`` of every step and
   ``2 pi - s * (sum of the step angles) > 0``.
 
-The variables are nondimensional, ``z = R^T (x - c) / L`` per pivot, with c the centroid of the
-pose points, R their principal axes and L their RMS size (:func:`fourbar.synthesis.seeds.pose_frame`;
-R is the identity when the user gives bounds, which are in the user's axes). The problem itself
-comes in the poses' own frame and unit (:class:`fourbar.synthesis.seeds.CanonicalFrame`,
-:func:`fourbar.studies.integrated.integrated_synthesis`), so that the search and its answer do not
-depend on the length unit, the placement or the orientation of the user's frame.
+The integrated synthesis poses the problem in the poses' own frame and unit
+(:class:`fourbar.synthesis.seeds.CanonicalFrame`, :func:`fourbar.studies.integrated.integrated_synthesis`:
+origin at the centroid of the pose points, axes along their principal axes, lengths in their RMS
+size), so that the search and its answer do not depend on the length unit, the placement or the
+orientation of the user's frame; there the design coordinates themselves are the variables (a
+task without a frame, ``centre`` None). A task with a frame (the last run on the user's own poses)
+has nondimensional variables ``z = R^T (x - c) / L`` per pivot, with c the centroid of the pose
+points, R their principal axes and L their RMS size (:func:`fourbar.synthesis.seeds.pose_frame`;
+R is the identity when the user gives bounds, which are in the user's axes).
 
 Without an executor the starts run in lock-step (:func:`fourbar.studies.integrated_lockstep.run_starts`):
 one vectorized evaluation of the program (`program_values`, elementwise over a stack; a single
@@ -54,6 +57,7 @@ from ..model.poses import d_entries
 from ..synthesis import kernels, lockstep
 import fourbar.synthesis.compensation_kernels as compensation_kernels
 from ..synthesis.lockstep import BOTH, DERIVATIVES, VALUES
+from ..synthesis.program import POLISH_OPTIONS
 from .integrated_stops import (LINE_SEARCH_FAILURES, LINE_SEARCH_TRIALS, STALL_ITERATIONS,  # noqa: F401
                                STALL_VIOLATION, _quiet, _Stall)
 
@@ -426,5 +430,5 @@ def polish_task(task, run):
     """The task of a last SLSQP run from ``run`` with ``ftol=0`` (SLSQP's ftol is absolute), its
     signs held, without the line-search stop (near an exact optimum with ftol 0, line searches run
     out of trials as a matter of course: the run goes on to SLSQP's own stop or ``maxiter``)."""
-    return replace(task, x0=run.x, options={**task.options, "ftol": 0.0, "maxiter": 100},
+    return replace(task, x0=run.x, options={**task.options, **POLISH_OPTIONS},
                    signs=(run.branch, run.order), line_search_stop=False)

@@ -43,6 +43,16 @@ _DEFAULT_OPTIONS = {"SLSQP": {"maxiter": 200, "ftol": 1e-12}}
 #: example: it was rejected (ending higher: 1e-10 relative on the paper, and on the surgical
 #: problem 2e10 times the objective, at another point) or 1e-12 lower, for 0.05-0.25 s.
 POLISH_RELATIVE = 1e-8
+#: The SLSQP options of that last run (on top of the run's own).
+POLISH_OPTIONS = {"ftol": 0.0, "maxiter": 100}
+
+
+def near_exact(ftol, relative_objective):
+    """Whether a multistart's chosen design gets the polish (:data:`POLISH_RELATIVE`): SLSQP's
+    ``ftol`` (absolute, on objective 26 / L^4) above that fraction of ``relative_objective``
+    (objective 26 / L^4 of the design). The one rule of :func:`synthesize` and
+    :func:`fourbar.integrated_synthesis`."""
+    return ftol > POLISH_RELATIVE * relative_objective
 
 
 def _prepare(points, load_case=None, x0=None, bounds=None, fixed=None, method="SLSQP", jac="exact",
@@ -209,12 +219,12 @@ def synthesize(points, load_case=None, x0=None, bounds=None, fixed=None, method=
     best = min(range(len(results)), key=rank)
     res = results[best]
     if frame is not None:          # the best, solved again on the user's own poses, in the user's frame
-        near_exact = first.method == "SLSQP" and res.success and \
-            first.options.get("ftol", 1e-6) > POLISH_RELATIVE * res.fun / res.objective_scale
+        polish = first.method == "SLSQP" and res.success and \
+            near_exact(first.options.get("ftol", 1e-6), res.fun / res.objective_scale)
         res = first.with_start(frame.design(res.x)).solve()
-        if near_exact:             # the frame's rounding moved the poses by ~1e-10: polished with ftol 0
+        if polish:                 # the frame's rounding moved the poses by ~1e-10: polished with ftol 0
             polish = first.with_start(res.x)
-            polish.options = {**first.options, "ftol": 0.0, "maxiter": 100}
+            polish.options = {**first.options, **POLISH_OPTIONS}
             p = polish.solve()
             if p.fun < res.fun and np.all(p.margins >= -FEASIBILITY_TOL) and "degenerate design" not in p.message:
                 res = first.with_start(p.x).solve()
