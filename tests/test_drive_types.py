@@ -231,3 +231,26 @@ def test_a_loaded_multistart_does_not_depend_on_the_frame(tmp_path, angle, shift
         np.testing.assert_allclose(np.reshape(b.x, (4, 2)), _moved(np.reshape(a.x, (4, 2)), angle, shift),
                                    atol=1e-6 * size)
         assert abs(b.worst_pose_error - a.worst_pose_error) <= 1e-6 * size
+
+
+@pytest.mark.parametrize("shift, scale", [((1000.0, -500.0), 1.0), ((3.0, 4.0), 25.4)])
+def test_synthesize_with_bounds_does_not_depend_on_where_the_frame_is(shift, scale):
+    """Bounds (in the user's axes) on a pick-and-place set (mm) under a load: moved, or in another
+    length unit, with the bounds and the load case alike, synthesize's seeded search gives the same
+    design (its frame keeps the user's axes, and takes the poses' origin and unit). In the user's
+    frame it had ended at objective 58,695 here and 1.14e7 moved by (1000, -500) mm."""
+    xya = np.array([[0, 0, 0], [40, 25, -10], [90, 40, -20], [140, 35, -30], [185, 15, -40], [210, -10, -45.0]])
+    pts = fourbar.points_from_xytheta(xya[:, 0], xya[:, 1], np.radians(xya[:, 2]),
+                                      local_points=[(0, 0), (30, 0), (0, 20)])
+    size = fourbar.model.poses.pose_size(pts)
+
+    def load(s):
+        return fourbar.LoadCase(force=(0.0, -50.0), tau_max=5000.0 * s, delta_max=0.5 * s,
+                                crank=fourbar.RoundRod(2e5 / s ** 2, 8.0 * s), follower=fourbar.RoundRod(2e5 / s ** 2, 8.0 * s))
+    b = np.array([[-100.0, 300.0], [-150.0, 150.0]] * 4)
+    t8 = np.tile(np.asarray(shift), 4)[:, None]
+    a = fourbar.synthesize(pts, load(1.0), bounds=b)
+    m = fourbar.synthesize(pts * scale + np.asarray(shift), load(scale), bounds=b * scale + t8)
+    np.testing.assert_allclose(m.fun / scale ** 4, a.fun, rtol=1e-8)
+    np.testing.assert_allclose(m.x, a.x * scale + t8[:, 0], atol=1e-6 * size * scale)
+    assert a.success == m.success and a.reached == m.reached

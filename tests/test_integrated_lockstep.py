@@ -227,9 +227,10 @@ def test_a_second_solve_left_to_the_second_phase_is_the_same_solve(monkeypatch):
 
 
 def test_second_solves_are_kept_below_the_best_design_that_passes_the_check():
-    """Only first answers below the best feasible start's objective get their second solve, and a
-    feasible start that fails the independent check (passes False) sets no bar."""
-    t = ip.Task(*[None] * 10, options={})
+    """Only first answers below the best feasible start's objective get their second solve, a
+    feasible start that fails the independent check (passes False) sets no bar, and where the best
+    is near-exact (an exact problem: exact designs tie, the more compact wins) every one runs."""
+    t = ip.Task(*[None] * 8, 1.0, None, options={"ftol": 1e-12})
     x = np.arange(8.0)
     runs = [ip.Run(x, 5.0, True, 1.0, None), ip.Run(x + 1, 3.0, False, -1.0, 1.0, needs_second=True),
             ip.Run(x, 7.0, False, 1.0, -1.0, needs_second=True), ip.Run(x, 1.0, True, 1.0, None)]
@@ -242,3 +243,6 @@ def test_second_solves_are_kept_below_the_best_design_that_passes_the_check():
     assert task.signs == (-1.0, 1.0) and task.second_solve
     assert ip.second_solves(tasks, runs) == []                   # the degenerate 1.0 would bar both
     assert [k for k, _ in ip.second_solves(tasks[1:3], runs[1:3])] == [0, 1]   # no feasible start: all run
+    exact = [replace(runs[0], objective=1e-9)] + runs[1:3]       # 1e-9: ftol 1e-12 > 1e-8 of it
+    assert [k for k, _ in ip.second_solves(tasks[:3], exact)] == [1, 2]
+    assert [k for k, _ in ip.second_solves(tasks[:3], [replace(runs[0], objective=1e-3)] + runs[1:3])] == []

@@ -57,7 +57,8 @@ from ..model.poses import d_entries
 from ..synthesis import kernels, lockstep
 import fourbar.synthesis.compensation_kernels as compensation_kernels
 from ..synthesis.lockstep import BOTH, DERIVATIVES, VALUES
-from ..synthesis.program import POLISH_OPTIONS
+from ..synthesis.program import POLISH_OPTIONS, near_exact
+from ..synthesis.seeds import ranking_objective
 from .integrated_stops import (LINE_SEARCH_FAILURES, LINE_SEARCH_TRIALS, STALL_ITERATIONS,  # noqa: F401
                                STALL_VIOLATION, _quiet, _Stall)
 
@@ -117,6 +118,7 @@ class Run:
     branch: float
     order: float
     needs_second: bool = False
+    converged: bool = False                  # its last solve ended at SLSQP's own stop (status 0)
 
 
 @dataclass(frozen=True, eq=False)
@@ -290,6 +292,7 @@ class Start:
         self.x, self.ok, self.nit, self.n_solves, self.n_trials = self.x0, False, 0, 0, 0
         self.lockstep, self.on_done, self._vkey, self._dkey, self._accepted = False, None, None, None, None
         self.pending = False                     # a second solve needed and left undone (`Run.needs_second`)
+        self.converged = False                   # the last solve ended at SLSQP's own stop
         self._dxdz = None if task.centre is None else task.length * task.rotation       # x = c + L R z
 
     def margins(self, x, s_order=False, part=None):
@@ -360,6 +363,7 @@ class Start:
         # untried; the last point SLSQP accepted is the start's answer
         z = self._accepted if res.status == 99 and self._accepted is not None else res.x
         self.nit, self.n_solves = self.nit + int(res.get("nit", 0)), self.n_solves + 1
+        self.converged = res.status == 0               # SLSQP's own stop (not `_Stall`'s, not maxiter)
         ok = bool(np.all(np.isfinite(z)) and np.all((yield from self._values(z))[1] >= -FEASIBILITY_TOL))
         return t.to_x(z), ok
 
@@ -395,7 +399,8 @@ class Start:
         stopped start's design may lock up under the load: no NaN, no warning)."""
         with np.errstate(all="ignore"):
             f = float(_objective(self.x, self.task, 0))
-        return Run(self.x, f if np.isfinite(f) else float("inf"), self.ok, self.s_branch, self.s_order, self.pending)
+        return Run(self.x, f if np.isfinite(f) else float("inf"), self.ok, self.s_branch, self.s_order, self.pending,
+                   self.converged)
 
     def solve(self):
         """The start's `Run`, its solves one after another, evaluated directly (as in lock-step,
@@ -412,18 +417,29 @@ def run_start(task):
 def second_solves(tasks, runs, passes=None):
     """The second solves (with the order margins) left undone by starts whose tasks have
     ``second_solve`` False, that are still worth running: ``[(k, task)]`` for each start k whose
-    first solve, without the order margins, ended below the best objective 26 of the feasible
-    starts whose designs pass ``passes(task, run)`` (the independent check: a design that meets
-    the margins but fails it, e.g. a degenerate one, sets no bar). A second solve adds constraints
-    to the first's program and starts at its answer; on the 21 problem/drive cases of
-    benchmarks/problems, when this was chosen, every best design came from a start that this
-    keeps, and 13 % of the SLSQP steps went, 28 % on the paper's example. Each task is the
-    start's, from its first answer, with its signs held: the very same solve as the start would
-    have run (`Start.steps`)."""
-    feasible = sorted((k for k, r in enumerate(runs) if r.feasible), key=lambda k: runs[k].objective)
-    best = next((runs[k].objective for k in feasible if passes is None or passes(tasks[k], runs[k])), np.inf)
-    return [(k, replace(tasks[k], x0=r.x, signs=(r.branch, r.order), second_solve=True))
-            for k, r in enumerate(runs) if r.needs_second and r.objective < best]
+    first solve, without the order margins, ended below the best objective 26 (`ranking_objective`)
+    of the feasible starts whose designs pass ``passes(task, run)`` (the independent check: a
+    design that meets the margins but fails it, e.g. a degenerate one, sets no bar); every one
+    where that best is near-exact (:func:`fourbar.synthesis.program.near_exact`: an exact problem,
+    whose exact designs tie and the more compact wins; on a 4-pose set, a continuum of exact
+    designs, skipping them took the perimeter of the design found from 592 to 662). A second
+    solve adds constraints to the first's program and starts at its answer; on the 21
+    problem/drive cases of benchmarks/problems, when this was chosen, every best design came from
+    a start that this keeps, and 13 % of the SLSQP steps went, 28 % on the paper's example. Each
+    task is the start's, from its first answer, with its signs held: the very same solve as the
+    start would have run (`Start.steps`)."""
+    def rank(k):                  # exact designs tie (seeds.ranking_objective): compactness decides among them
+        return ranking_objective(runs[k].objective, tasks[k].length)
+    feasible = sorted((k for k, r in enumerate(runs) if r.feasible), key=rank)
+    best = next((k for k in feasible if passes is None or passes(tasks[k], runs[k])), None)
+    if best is not None and not near_exact(tasks[best].options.get("ftol", 1e-6),
+                                           runs[best].objective / tasks[best].length ** 4):
+        bar = rank(best)
+        keep = [k for k, r in enumerate(runs) if r.needs_second and rank(k) < bar]
+    else:                         # no bar, or an exact problem: every second solve
+        keep = [k for k, r in enumerate(runs) if r.needs_second]
+    return [(k, replace(tasks[k], x0=runs[k].x, signs=(runs[k].branch, runs[k].order), second_solve=True))
+            for k in keep]
 
 
 def polish_task(task, run):

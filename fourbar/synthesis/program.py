@@ -33,8 +33,8 @@ _METHODS = {m.lower(): m for m in ("SLSQP", "trust-constr", "COBYLA", "COBYQA", 
                                    "TNC", "CG", "Nelder-Mead", "Powell")}
 _CONSTRAINED = {"SLSQP", "trust-constr", "COBYLA", "COBYQA"}
 _DEFAULT_OPTIONS = {"SLSQP": {"maxiter": 200, "ftol": 1e-12}}
-#: The chosen start of a multistart run in the poses' own frame (:func:`synthesize` without bounds or
-#: held coordinates, :func:`fourbar.integrated_synthesis`) is polished on the user's poses by a last
+#: The chosen start of a multistart run in the poses' own frame (:func:`synthesize`,
+#: :func:`fourbar.integrated_synthesis`) is polished on the user's poses by a last
 #: SLSQP run with ``ftol=0`` when ``ftol`` (absolute, on
 #: objective 26 / L^4) is more than this fraction of its objective: an exact or near-exact problem,
 #: where the first stop leaves the design far from what the arithmetic allows (planted problems:
@@ -120,8 +120,10 @@ def synthesize(points, load_case=None, x0=None, bounds=None, fixed=None, method=
         ``n_starts`` seeds of :func:`fourbar.synthesis.seeds.seed_designs` (up to a quarter pairs of
         exact Burmester dyads of 5-pose subsets, the best first, the rest a Latin hypercube in a
         box aligned with the poses' principal axes: :func:`fourbar.synthesis.seeds.starting_designs`,
-        as the integrated synthesis; never a degenerate design), solved in lock-step; the best
-        feasible, non-degenerate answer is returned.
+        as the integrated synthesis; never a degenerate design), solved in lock-step in the poses'
+        own frame and unit (with ``bounds`` or ``fixed``, in the user's axes: that frame's origin
+        and unit only), then solved again on the user's poses from the best feasible,
+        non-degenerate answer, which is returned.
     bounds : sequence of 8 (low, high) pairs, optional
         None = unbounded; the bounds of fixed coordinates are ignored.
     fixed : dict, optional
@@ -237,21 +239,25 @@ def synthesize(points, load_case=None, x0=None, bounds=None, fixed=None, method=
 def _seeded_programs(points, load_case, bounds, fixed, method, jac, options, displacements, compensate, tol, n,
                      seed):
     """The programs of :func:`synthesize`'s seeded starts: ``(first, programs, n_exact, frame)``.
-    ``first`` validates every argument (the user's frame). Without bounds and held coordinates
-    (both in the user's axes) the starts run in the poses' own frame and unit
-    (:class:`fourbar.synthesis.seeds.CanonicalFrame`, ``frame``), so that the search does not
-    depend on the user's frame or unit, and the best is solved again from there on the user's own
-    poses; else (``frame`` None) in the user's frame."""
+    ``first`` validates every argument (the user's frame). The starts run in the poses' own frame
+    and unit (:class:`fourbar.synthesis.seeds.CanonicalFrame`, ``frame``), so that the search does
+    not depend on the user's frame or unit, and the best is solved again from there on the user's
+    own poses (with the user's bounds and held coordinates). With bounds or held coordinates, which
+    are in the user's axes, that frame keeps the user's axes: its origin and unit are the poses'
+    (so the search does not depend on a translation or a change of unit of the whole problem)."""
     from .seeds import CanonicalFrame, seed_designs, starting_designs
     first = _prepare(points, load_case, np.zeros(8) + np.arange(8), bounds, fixed, method, jac, options,
                      displacements, compensate)   # validates every argument once
     first.pose_tolerance = tol
-    frame, search = None, first
     if bounds is None and fixed is None:
-        frame = CanonicalFrame.of(first.pts)
-        search = _prepare(frame.points(first.pts), frame.load_case(first.lc), np.zeros(8) + np.arange(8), None, None,
-                          method, jac, options, displacements_kind(first.displacements), compensate)
-        search.pose_tolerance = None if tol is None else tol / frame.size
+        frame, b, held = CanonicalFrame.of(first.pts), None, None
+    else:             # bounds and held coordinates are in the user's axes: the poses' own origin and unit only
+        frame = CanonicalFrame.of(first.pts, principal_axes=False)
+        b = None if bounds is None else frame.bounds(np.array(_bounds(bounds, range(8)), float))
+        held = frame.held(_held_coordinates(fixed))
+    search = _prepare(frame.points(first.pts), frame.load_case(first.lc), np.zeros(8) + np.arange(8), b, held,
+                      method, jac, options, displacements_kind(first.displacements), compensate)
+    search.pose_tolerance = None if tol is None else tol / frame.size
     seeds = seed_designs(search.pts, n_space=max(2 * n, 8), seed=seed, displacements=search.D)
     starts, n_exact = starting_designs(seeds, n)
     if search.bounds is not None:

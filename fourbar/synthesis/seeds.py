@@ -127,8 +127,14 @@ class CanonicalFrame:
         return (X.reshape(X.shape[:-1] + (4, 2)) @ self.axes.T * self.size + self.centre).reshape(X.shape)
 
     def bounds(self, b):
-        """Bounds (8, 2) of the design coordinates, user's axes (``axes`` the identity) -> this frame."""
-        return (np.asarray(b, float) - np.tile(self.centre, 4)[:, None]) / self.size
+        """Bounds (8, 2) of the design coordinates, user's axes (``axes`` the identity) -> this frame,
+        rounded (infinite ones stay)."""
+        return canonical_round((np.asarray(b, float) - np.tile(self.centre, 4)[:, None]) / self.size, 1.0)
+
+    def held(self, held):
+        """Held design coordinates ``{index: value}``, user's axes (``axes`` the identity) -> this
+        frame, rounded."""
+        return {i: float(canonical_round((v - self.centre[i % 2]) / self.size, 1.0)) for i, v in held.items()}
 
     def load_case(self, lc):
         """A LoadCase in this frame: the force rotated into the axes; in the unit ``size``: torque
