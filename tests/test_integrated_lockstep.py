@@ -246,3 +246,23 @@ def test_second_solves_are_kept_below_the_best_design_that_passes_the_check():
     exact = [replace(runs[0], objective=1e-9)] + runs[1:3]       # 1e-9: ftol 1e-12 > 1e-8 of it
     assert [k for k, _ in ip.second_solves(tasks[:3], exact)] == [1, 2]
     assert [k for k, _ in ip.second_solves(tasks[:3], [replace(runs[0], objective=1e-3)] + runs[1:3])] == []
+
+
+def test_second_solves_run_beside_the_first_ones_give_the_two_phases_answer(monkeypatch):
+    """In lock-step the second solves not already barred start beside the other starts' first solves
+    (SecondSolveBar); second_solves then keeps some and drops others. The answer is the one of the
+    two phases one after another (an executor: every first solve, then the kept second solves)."""
+    pts = read_poses(PROBLEMS / "mccarthy_soh_2011_table6_1_steering_mm.csv").points
+    kw = dict(grashof=None, n_starts=8, progress=False)
+    seen, real = {}, il.run_starts
+
+    def capture(tasks, on_done=None, passes=None):
+        out = real(tasks, on_done=on_done, passes=passes)
+        if passes is not None:
+            runs, early = out
+            seen.update(early=set(early), kept={k for k, _ in ip.second_solves(tasks, runs, passes)})
+        return out
+    monkeypatch.setattr(integrated_module, "run_starts", capture)
+    lock = fourbar.integrated_synthesis(pts, None, **kw)
+    assert seen["early"] & seen["kept"] and seen["early"] - seen["kept"], seen      # some count, some do not
+    _assert_results_equal(lock, fourbar.integrated_synthesis(pts, None, executor=_OneAfterAnother(), **kw))

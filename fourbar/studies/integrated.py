@@ -136,8 +136,9 @@ def _run_all(tasks, executor, progress, what, checks):
     """(The `Run` of every task, the number of second solves skipped): whole starts mapped by the
     executor, else all in lock-step (:func:`fourbar.studies.integrated_lockstep.run_starts`); first
     every start's first solve, then the second solves still worth running
-    (:func:`fourbar.studies.integrated_program.second_solves`), in the same way; a progress bar over
-    the finished solves."""
+    (:func:`fourbar.studies.integrated_phases.second_solves`), in the same way (in lock-step most
+    of them have run beside the first solves already: `SecondSolveBar`); a progress bar over the
+    finished solves."""
     bar = progress_bar(len(tasks), progress, what, unit="solve")
     tick = None if bar is None else (lambda: bar.update(1))
 
@@ -151,8 +152,14 @@ def _run_all(tasks, executor, progress, what, checks):
                 tick()
         return out
     try:
-        runs = run([replace(t, second_solve=False) for t in tasks])
-        second = second_solves(tasks, runs, checks.passes)
+        first = [replace(t, second_solve=False) for t in tasks]
+        runs, done = run_starts(first, on_done=tick, passes=checks.passes) if executor is None else (run(first), {})
+        second = []
+        for k, t in second_solves(tasks, runs, checks.passes):
+            if k in done:                      # run beside the first solves (lock-step): the same solve
+                runs[k] = done[k]
+            else:
+                second.append((k, t))
         if bar is not None and second:
             bar.total += len(second)
             bar.refresh()

@@ -12,6 +12,7 @@ import numpy as np
 
 from ..synthesis import lockstep
 from ..synthesis.lockstep import BOTH, DERIVATIVES, VALUES
+from .integrated_phases import SecondSolveBar
 from .integrated_program import GRASHOF_MARGINS, Start, program_values
 
 __all__ = ["run_starts"]
@@ -62,13 +63,16 @@ def _evaluate_rows(starts):
     return evaluate
 
 
-def run_starts(tasks, on_done=None):
+def run_starts(tasks, on_done=None, passes=None):
     """Every `Task` -> its `Run`, equal to ``map(run_start, tasks)``: all the starts run in
     lock-step (:func:`fourbar.synthesis.lockstep.run_steps`, no threads), one vectorized
     evaluation of the program per SLSQP step for all the running starts (`_evaluate_rows` groups
     the starts with and without order margins, and by the part asked for); the evaluation of a
     stack is elementwise, so every start gets the values it would get alone. ``on_done()`` is
-    called as each start finishes. Options the lock-step SLSQP does not know: one after another."""
+    called as each start finishes. Options the lock-step SLSQP does not know: one after another.
+    With ``passes`` (the independent check, for tasks with ``second_solve`` False): ``(runs,
+    speculative)``, the second solves started beside the first ones
+    (:class:`fourbar.studies.integrated_program.SecondSolveBar`)."""
     starts = [Start(t) for t in tasks]
     if not all(lockstep.driver_available(t.options) for t in tasks):
         runs = []
@@ -77,9 +81,11 @@ def run_starts(tasks, on_done=None):
             if on_done is not None:
                 on_done()
         return runs
+    board = None if passes is None else SecondSolveBar(starts, passes)
     for s in starts:
-        s.lockstep, s.on_done = True, on_done
+        s.lockstep, s.on_done, s.board = True, on_done, board
     with warnings.catch_warnings(), np.errstate(all="ignore"):
         warnings.simplefilter("ignore", RuntimeWarning)
         lockstep.run_steps(starts, _evaluate_rows(starts))
-    return [s.run() for s in starts]
+    runs = [s.final() for s in starts]
+    return runs if board is None else (runs, board.speculative)

@@ -35,17 +35,22 @@ design is a stack of one) per SLSQP step for all the running starts, the same an
 after another (tests/test_integrated_lockstep.py). A stuck start stops early
 (:mod:`fourbar.studies.integrated_stops`): after three iterations in a row whose line search ran
 out of trials, or when its violation has stalled at >= 1 for 100 iterations. On the paper's
-example (in the poses' own frame, where every search runs) this cuts the lock-step rounds from
-2,370 to 396 and the SLSQP iterations from 2,932 to 2,192, with the same best design
-(benchmarks/bench_integrated.py, tests/test_integrated_lockstep.py); so, when the rules were chosen,
-on every problem of benchmarks/problems with each drive type and 64 starts, run with and without
-them. (Those counts are with the second solves in a phase of their own, :func:`second_solves`;
-before it, the rounds were 2,372 and 585, the iterations 3,993 and 3,042.)
+example (in the poses' own frame, where every search runs, the design coordinates as the
+variables, the second solves as :func:`fourbar.studies.integrated_phases.second_solves` keeps them)
+this cuts the lock-step rounds from 608 to 311 and the SLSQP iterations from 2,743 to 2,325, with
+the same best design (benchmarks/bench_integrated.py, tests/test_integrated_lockstep.py); so, when
+the rules were chosen, on every problem of benchmarks/problems with each drive type and 64
+starts, run with and without them. (Before those changes the rounds were 2,372 and 585, the
+iterations 3,993 and 3,042.)
 
 Every start first runs its first solve (its task with ``second_solve`` False, all the starts
-together); then the second solves worth running (:func:`second_solves`: those whose first answer
-is below the best feasible design that passes the independent check) run as tasks of their own,
-together; with an executor, each phase is one ``map``.
+together); then the second solves worth running
+(:func:`fourbar.studies.integrated_phases.second_solves`: those whose first answer is below the
+best feasible design that passes the independent check) run as tasks of their own, together; with
+an executor, each phase is one ``map``. In lock-step the second solves not barred so far start at
+once, beside the first solves still running
+(:class:`fourbar.studies.integrated_phases.SecondSolveBar`), and count where ``second_solves``
+keeps them: the same answer, without waiting for the slowest first solve.
 """
 from dataclasses import dataclass, replace
 
@@ -57,8 +62,8 @@ from ..model.poses import d_entries
 from ..synthesis import kernels, lockstep
 import fourbar.synthesis.compensation_kernels as compensation_kernels
 from ..synthesis.lockstep import BOTH, DERIVATIVES, VALUES
-from ..synthesis.program import POLISH_OPTIONS, near_exact
-from ..synthesis.seeds import ranking_objective
+from ..synthesis.program import POLISH_OPTIONS
+from .integrated_phases import SecondSolveBar, second_solves  # noqa: F401  (names of this module too)
 from .integrated_stops import (LINE_SEARCH_FAILURES, LINE_SEARCH_TRIALS, STALL_ITERATIONS,  # noqa: F401
                                STALL_VIOLATION, _quiet, _Stall)
 
@@ -292,6 +297,7 @@ class Start:
         self.x, self.ok, self.nit, self.n_solves, self.n_trials = self.x0, False, 0, 0, 0
         self.lockstep, self.on_done, self._vkey, self._dkey, self._accepted = False, None, None, None, None
         self.pending = False                     # a second solve needed and left undone (`Run.needs_second`)
+        self.board, self.first, self._final = None, None, None   # lock-step's `SecondSolveBar`; `final`
         self.converged = False                   # the last solve ended at SLSQP's own stop
         self._dxdz = None if task.centre is None else task.length * task.rotation       # x = c + L R z
 
@@ -387,9 +393,25 @@ class Start:
                 self.x, self.ok = yield from self._slsqp(self.x)
             else:
                 self.ok, self.pending = False, True
+                self.first = self.run()
+                if self.board is not None and not self.board.skips(self.task, self.first):
+                    # in lock-step, beside the other starts' first solves: `second_solves` decides later
+                    # whether it counts (the same solve as its own task would run)
+                    self.x, self.ok = yield from self._slsqp(self.x)
+                    self.pending = False
+                    self.board.speculative[self.board.index[id(self)]] = self.run()
+        elif self.board is not None:
+            self.board.offer(self.task, self.final())
         if self.on_done is not None:
             self.on_done()
-        return self.run()
+        return self.final()
+
+    def final(self):
+        """The start's `Run`, made once after its steps (the first answer where the second solve
+        was left to `second_solves`), else `run`."""
+        if self._final is None:
+            self._final = self.first if self.first is not None else self.run()
+        return self._final
 
     def failed(self, text):                  # a start whose steps raised is not feasible
         self.ok = False
@@ -412,34 +434,6 @@ class Start:
 def run_start(task):
     """Module-level (picklable) worker: one `Task` -> its `Run`."""
     return Start(task).solve()
-
-
-def second_solves(tasks, runs, passes=None):
-    """The second solves (with the order margins) left undone by starts whose tasks have
-    ``second_solve`` False, that are still worth running: ``[(k, task)]`` for each start k whose
-    first solve, without the order margins, ended below the best objective 26 (`ranking_objective`)
-    of the feasible starts whose designs pass ``passes(task, run)`` (the independent check: a
-    design that meets the margins but fails it, e.g. a degenerate one, sets no bar); every one
-    where that best is near-exact (:func:`fourbar.synthesis.program.near_exact`: an exact problem,
-    whose exact designs tie and the more compact wins; on a 4-pose set, a continuum of exact
-    designs, skipping them took the perimeter of the design found from 592 to 662). A second
-    solve adds constraints to the first's program and starts at its answer; on the 21
-    problem/drive cases of benchmarks/problems, when this was chosen, every best design came from
-    a start that this keeps, and 13 % of the SLSQP steps went, 28 % on the paper's example. Each
-    task is the start's, from its first answer, with its signs held: the very same solve as the
-    start would have run (`Start.steps`)."""
-    def rank(k):                  # exact designs tie (seeds.ranking_objective): compactness decides among them
-        return ranking_objective(runs[k].objective, tasks[k].length)
-    feasible = sorted((k for k, r in enumerate(runs) if r.feasible), key=rank)
-    best = next((k for k in feasible if passes is None or passes(tasks[k], runs[k])), None)
-    if best is not None and not near_exact(tasks[best].options.get("ftol", 1e-6),
-                                           runs[best].objective / tasks[best].length ** 4):
-        bar = rank(best)
-        keep = [k for k, r in enumerate(runs) if r.needs_second and rank(k) < bar]
-    else:                         # no bar, or an exact problem: every second solve
-        keep = [k for k, r in enumerate(runs) if r.needs_second]
-    return [(k, replace(tasks[k], x0=runs[k].x, signs=(runs[k].branch, runs[k].order), second_solve=True))
-            for k in keep]
 
 
 def polish_task(task, run):

@@ -43,8 +43,9 @@ class _Stall:
       the exact ones: objective 26 below 1e-16). In the poses' own frame
       (:class:`fourbar.synthesis.seeds.CanonicalFrame`) it cut the paper's rounds from 1,209 to
       585, with the same best design; 33 starts end feasible, not 40 (with the second solves in a
-      phase of their own, :func:`fourbar.studies.integrated_program.second_solves`: from 1,207 to
-      396; 16 feasible, not 19).
+      phase of their own, :func:`fourbar.studies.integrated_phases.second_solves`: from 1,207 to
+      396; 16 feasible, not 19; and with the design coordinates as the variables: from 608 to
+      311, 23 feasible, not 24).
     - **violation**: the worst violation at the iterates has not improved by 1 % for
       ``STALL_ITERATIONS`` iterations while it is at least ``STALL_VIOLATION``. Such a start ends
       infeasible anyway (starts at violations >= 2e4, a lock-up, ``integrated_program._LOCKED``, running to maxiter
@@ -52,7 +53,8 @@ class _Stall:
       violation >= 1 and still ended feasible, so it was lost; with the line-search rule this rule
       stopped no start of the paper's example (1 without it). In the poses' own frame, without
       the line-search rule, it cut the rounds from 2,372 to 1,209 (2,370 to 1,207 with the second
-      solves in a phase of their own).
+      solves in a phase of their own; with the design coordinates as the variables it stops no
+      start of the paper's example).
 
     Both depend on the start's own iterates only, so lock-step and one start after another agree.
     A stopped start answers the last point SLSQP accepted
