@@ -266,3 +266,13 @@ def test_second_solves_run_beside_the_first_ones_give_the_two_phases_answer(monk
     lock = fourbar.integrated_synthesis(pts, None, **kw)
     assert seen["early"] & seen["kept"] and seen["early"] - seen["kept"], seen      # some count, some do not
     _assert_results_equal(lock, fourbar.integrated_synthesis(pts, None, executor=_OneAfterAnother(), **kw))
+
+
+def test_options_the_lockstep_driver_does_not_know_run_scipys_own_loop_to_the_same_answer():
+    """An SLSQP option the lock-step driver does not know (``disp``) runs every start through
+    scipy.optimize.minimize, one after another, in the same two phases: the same answer."""
+    ex = fourbar.examples.paper_example()
+    kw = dict(n_starts=6, seed=1, displacements="affine", progress=False)
+    own = fourbar.integrated_synthesis(ex.points, ex.load_case, options={"disp": False}, **kw)
+    _assert_results_equal(own, fourbar.integrated_synthesis(ex.points, ex.load_case, **kw))
+    assert "not solved again with the order margins" in own.message

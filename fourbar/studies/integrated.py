@@ -207,7 +207,7 @@ def integrated_synthesis(points, load_case, grashof="crank-rocker", mu_min=40.0,
     executor : concurrent.futures.Executor-like, optional
         Its ``.map`` runs the starts (a ProcessPoolExecutor, or a ``dask.distributed``
         ``Client.get_executor()``): one map for their first solves, one for the second solves
-        worth running (with the order margins, :func:`fourbar.studies.integrated_program.second_solves`).
+        worth running (with the order margins, :func:`fourbar.studies.integrated_phases.second_solves`).
         Default: all the starts in lock-step in this process (one vectorized evaluation of the
         program per SLSQP step for all of them; the same answer as one start after another,
         :func:`fourbar.studies.integrated_lockstep.run_starts`).

@@ -80,7 +80,7 @@ def run_starts(tasks, on_done=None, passes=None):
             runs.append(s.solve())
             if on_done is not None:
                 on_done()
-        return runs
+        return runs if passes is None else (runs, {})
     board = None if passes is None else SecondSolveBar(starts, passes)
     for s in starts:
         s.lockstep, s.on_done, s.board = True, on_done, board
