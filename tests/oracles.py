@@ -145,3 +145,29 @@ def scan_pose_error(mech, pts, n=40000):
     dist = np.linalg.norm(carried[None] - pts[:, None], axis=-1).max(-1)
     dist = np.where((h2 >= 0)[None], dist, np.inf)
     return dist.min(axis=1)
+
+
+def torque_by_virtual_work(x, coupler, theta, force):
+    """|T| at crank angles theta of the mechanism x carrying the coupler points ``coupler`` (pose 1's
+    p, q, r), the force at q: T = -F . dq/dtheta (virtual work, central differences) on an
+    independent position analysis (circle intersection on pose 1's branch): nothing from the
+    package."""
+    a0, a1, b0, b1 = np.asarray(x, float).reshape(4, 2)
+    r, c, f = np.linalg.norm(a1 - a0), np.linalg.norm(b1 - a1), np.linalg.norm(b1 - b0)
+    cross = lambda u, v: u[..., 0] * v[..., 1] - u[..., 1] * v[..., 0]  # noqa: E731
+    sign = np.sign(cross(b0 - a1, b1 - a1))
+    e0 = (b1 - a1) / c
+    q_local = np.array([(coupler[1] - a1) @ e0, cross(e0, coupler[1] - a1)])
+
+    def q_at(th):
+        A1 = a0 + r * np.stack([np.cos(th), np.sin(th)], -1)
+        d = b0 - A1
+        L = np.linalg.norm(d, axis=-1)
+        along = (c * c - f * f + L * L) / (2 * L)
+        u = d / L[:, None]
+        B1 = A1 + along[:, None] * u + (sign * np.sqrt(c * c - along ** 2))[:, None] * np.stack([-u[:, 1], u[:, 0]], -1)
+        e = (B1 - A1) / c
+        return A1 + q_local[0] * e + q_local[1] * np.stack([-e[:, 1], e[:, 0]], -1)
+    h = 1e-6
+    dq = (q_at(theta + h) - q_at(theta - h)) / (2 * h)
+    return np.abs(dq @ np.asarray(force, float))

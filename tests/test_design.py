@@ -16,7 +16,7 @@ import fourbar
 from fourbar.__main__ import main
 from fourbar.design import Design
 from fourbar.design.posefile import PoseFileError, read_poses
-from oracles import scan_pose_error
+from oracles import scan_pose_error, torque_by_virtual_work
 
 PIVOTS = dict(a0=(0.0, 0.0), a1=(20.0, 30.0), b0=(120.0, 5.0), b1=(110.0, 80.0))
 COUPLER = np.array([(40.0, 60.0), (60.0, 70.0), (50.0, 90.0)])
@@ -195,32 +195,6 @@ def test_size_sections_bad_options_exit_2(tmp_path, capsys, args, fragment):
     assert fragment in capsys.readouterr().err
 
 
-def _torque_by_virtual_work(x, coupler, theta, force):
-    """|T| at crank angles theta of the mechanism x carrying the coupler points ``coupler`` (pose 1's
-    p, q, r), the force at q: T = -F . dq/dtheta (virtual work, central differences) on an
-    independent position analysis (circle intersection on pose 1's branch): nothing from the
-    package."""
-    a0, a1, b0, b1 = np.asarray(x, float).reshape(4, 2)
-    r, c, f = np.linalg.norm(a1 - a0), np.linalg.norm(b1 - a1), np.linalg.norm(b1 - b0)
-    cross = lambda u, v: u[..., 0] * v[..., 1] - u[..., 1] * v[..., 0]  # noqa: E731
-    sign = np.sign(cross(b0 - a1, b1 - a1))
-    e0 = (b1 - a1) / c
-    q_local = np.array([(coupler[1] - a1) @ e0, cross(e0, coupler[1] - a1)])
-
-    def q_at(th):
-        A1 = a0 + r * np.stack([np.cos(th), np.sin(th)], -1)
-        d = b0 - A1
-        L = np.linalg.norm(d, axis=-1)
-        along = (c * c - f * f + L * L) / (2 * L)
-        u = d / L[:, None]
-        B1 = A1 + along[:, None] * u + (sign * np.sqrt(c * c - along ** 2))[:, None] * np.stack([-u[:, 1], u[:, 0]], -1)
-        e = (B1 - A1) / c
-        return A1 + q_local[0] * e + q_local[1] * np.stack([-e[:, 1], e[:, 0]], -1)
-    h = 1e-6
-    dq = (q_at(theta + h) - q_at(theta - h)) / (2 * h)
-    return np.abs(dq @ np.asarray(force, float))
-
-
 def test_missed_poses_the_summaries_name_the_limits_where_the_mechanism_is():
     """A torque limit the exact mechanism cannot meet: the syntheses hold eq 18 at their synthesis
     configurations (feasible) and miss the poses; at the configurations the mechanism reaches the
@@ -237,7 +211,7 @@ def test_missed_poses_the_summaries_name_the_limits_where_the_mechanism_is():
                 fourbar.integrated_synthesis(pts, lc, grashof=None, mu_min=20, mu_max=160, n_starts=8, progress=False)):
         assert not res.reached
         pe = res.pose_error
-        u = np.max(_torque_by_virtual_work(res.x, pts[0], pe.theta, lc.force)) / lc.tau_max
+        u = np.max(torque_by_virtual_work(res.x, pts[0], pe.theta, lc.force)) / lc.tau_max
         text = res.summary()
         assert res.success == (u <= 1 + 1e-6), text
         assert res.constraints_hold, res.message           # the program's constraints and check hold

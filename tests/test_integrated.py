@@ -337,3 +337,22 @@ def test_a_pose_the_mechanism_cannot_reach_is_explained_in_the_message(monkeypat
     res = integrated_synthesis(ex.points, None, n_starts=2, progress=False)
     assert res.worst_pose_error == np.inf and not res.reached
     assert f"worst pose error inf ({note})" in res.message, res.message
+
+
+def test_a_design_over_a_limit_where_it_is_gives_way_to_the_next_that_holds_every_limit():
+    """The paper's example, any drive type: the best design (the rocker program's, eq 26 = 0.0135) misses
+    the poses and, at the configurations it reaches, deflects its crank just over delta_max; the
+    next distinct design that passes the FourBar check holds every limit there and is reported,
+    the message saying why. Checked by virtual work on an independent position analysis at the
+    reached crank angles: the crank's tip deflection |T| L^2 / (3 E I) within delta_max."""
+    from oracles import torque_by_virtual_work
+    ex = paper_example()
+    lc = ex.load_case
+    res = integrated_synthesis(ex.points, lc, grashof=None, displacements="affine", progress=False)
+    assert res.success and not res.reached, res.message
+    assert "the better design that passes the FourBar check misses the poses and exceeds a limit" in res.message
+    T = torque_by_virtual_work(res.x, ex.points[0], res.pose_error.theta, lc.force)
+    L = np.linalg.norm(res.x[2:4] - res.x[0:2])
+    I = np.pi * lc.crank.diameter ** 4 / 64
+    assert np.max(T) <= lc.tau_max * (1 + 1e-6)
+    assert np.max(T * L ** 2 / (3 * lc.crank.E * I)) <= lc.delta_max * (1 + 1e-6)

@@ -74,6 +74,10 @@ def _grashof_names(grashof):
 DRIVE_TYPES = ("crank-rocker", "double-crank", "rocker", None)
 #: The programs a search for any drive type (``grashof=None``) runs, each from the same starts.
 ANY_TYPE_PROGRAMS = ("crank-rocker", "double-crank", "rocker")
+#: Where the chosen design misses the poses and exceeds a limit at the configurations it reaches,
+#: the integrated synthesis tries this many of the next designs that pass the FourBar check, in
+#: order, and reports the first that holds every limit there.
+WHERE_REACHED_TRIES = 4
 #: Default SLSQP bounds: this many times the poses' largest half-extent along a principal axis
 #: (a square box in the principal axes, around the centroid).
 BOUND_FACTOR = 5.0
@@ -234,7 +238,9 @@ def integrated_synthesis(points, load_case, grashof="crank-rocker", mu_min=40.0,
     IntegratedResult
         The feasible start with the smallest eq 26 that passes the independent FourBar check
         (on a near-exact problem polished by a last SLSQP run with ``ftol=0``,
-        :data:`POLISH_RELATIVE`), with its pose error. ``success``: the
+        :data:`POLISH_RELATIVE`), with its pose error; if it misses the poses and exceeds a limit
+        at the configurations it reaches, the next such design (of :data:`WHERE_REACHED_TRIES`
+        distinct ones) that holds every limit there, the message saying so. ``success``: the
         constraints hold and the check passes, and where the poses are missed the limits hold at
         the configurations the mechanism reaches too; ``reached``: the poses are reached within
         ``pose_tolerance``; a miss is stated in the message with its number.
@@ -296,23 +302,6 @@ def integrated_synthesis(points, load_case, grashof="crank-rocker", mu_min=40.0,
     if feasible and rejected == len(feasible):      # none passed: report the best feasible one
         k = feasible[0]
         prob, x, check = checked(k)
-    ok = runs[k].feasible
-    # measured, checked and reported in the user's frame and unit, against the user's poses
-    x = frame.design(x)
-    centre, rotation, length_u, zbounds = _frame(pts, user_bounds)
-    user = replace(tasks[k], points=pts, D=D_user, load_case=load_case, centre=centre, rotation=rotation,
-                   length=length_u, bounds=zbounds, signs=(runs[k].branch, runs[k].order))
-    prob = Start(user)
-    check = _verify(prob, x, grashof)
-    with np.errstate(all="ignore"):          # the margins on the user's own poses decide (not the frame's)
-        ok = ok and bool(np.all(program_values(x, user, runs[k].branch, runs[k].order, VALUES)[1] >= -FEASIBILITY_TOL))
-    if ok and not check.failed and near_exact(opts["ftol"], runs[k].objective / length ** 4):
-        # near-exact: polished on the user's own poses (the frame's rounding moved them by ~1e-10)
-        polished = run_start(polish_task(user, replace(runs[k], x=x)))
-        check_p = _verify(prob, polished.x, grashof) if polished.feasible and \
-            polished.objective <= _objective(x, user, 0) else None
-        if check_p is not None and not check_p.failed:
-            x, check = polished.x, check_p
     each = f"{len(starts)} for each of the programs {', '.join(programs)}" if len(programs) > 1 else ""
     seeded = f"{n_exact} seeded from exact dyads" + (" per program" if each else "")
     msg = (f"{len(feasible)} of {len(runs)} starts feasible ({seeded}{', ' * bool(each)}{each})"
@@ -325,9 +314,47 @@ def integrated_synthesis(points, load_case, grashof="crank-rocker", mu_min=40.0,
         msg += f"; all failed the FourBar check, the best with: {', '.join(check.failed)}"
     elif feasible and rejected:
         msg += f"; the {rejected} best failed the FourBar check (e.g. an order defect of the best-fit crank angles)"
-    if each:
-        msg += f"; the reported design is from the {tasks[k].grashof} program"
-    return _finish(prob, x, ok, len(runs), len(feasible), objs, msg, check, tol, d_note)
+
+    def report(k, x, note=""):
+        """The result of start k's design x, measured, checked and reported in the user's frame and
+        unit, against the user's poses."""
+        ok = runs[k].feasible
+        x = frame.design(x)
+        centre, rotation, length_u, zbounds = _frame(pts, user_bounds)
+        user = replace(tasks[k], points=pts, D=D_user, load_case=load_case, centre=centre, rotation=rotation,
+                       length=length_u, bounds=zbounds, signs=(runs[k].branch, runs[k].order))
+        prob = Start(user)
+        check = _verify(prob, x, grashof)
+        with np.errstate(all="ignore"):          # the margins on the user's own poses decide (not the frame's)
+            ok = ok and bool(np.all(program_values(x, user, runs[k].branch, runs[k].order, VALUES)[1] >= -FEASIBILITY_TOL))
+        if ok and not check.failed and near_exact(opts["ftol"], runs[k].objective / length ** 4):
+            # near-exact: polished on the user's own poses (the frame's rounding moved them by ~1e-10)
+            polished = run_start(polish_task(user, replace(runs[k], x=x)))
+            check_p = _verify(prob, polished.x, grashof) if polished.feasible and \
+                polished.objective <= _objective(x, user, 0) else None
+            if check_p is not None and not check_p.failed:
+                x, check = polished.x, check_p
+        text = msg + note + (f"; the reported design is from the {tasks[k].grashof} program" if each else "")
+        return _finish(prob, x, ok, len(runs), len(feasible), objs, text, check, tol, d_note)
+
+    res = report(k, x)
+    if res.constraints_hold and not res.success and k in feasible:
+        # it misses the poses and, where it actually is, exceeds a limit: the next designs that pass
+        # the check, in order, may hold them (WHERE_REACHED_TRIES of them)
+        tried, later = [runs[k].x], []
+        for j in feasible[feasible.index(k) + 1:]:         # other designs (many starts end at one)
+            if len(later) < WHERE_REACHED_TRIES and not checked(j)[2].failed and \
+                    min(np.max(np.abs(runs[j].x - t)) for t in tried) > 1e-6:
+                tried.append(runs[j].x)
+                later.append(j)
+        for n, j in enumerate(later, 1):
+            alt = report(j, runs[j].x, (f"; the {n} better designs that pass the FourBar check miss the poses and exceed "
+                                        "a limit at the configurations they reach") if n > 1 else
+                         ("; the better design that passes the FourBar check misses the poses and exceeds a limit at "
+                          "the configurations it reaches"))
+            if alt.success:
+                return alt
+    return res
 
 
 def _fallback(runs, tasks):
