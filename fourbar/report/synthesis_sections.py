@@ -147,7 +147,9 @@ def _integrated_section(ex, m, n_starts, out):
     out["timings"]["integrated_s"] = time.perf_counter() - t
     pe_paper = pose_error(m["fourbar"], ex.points, ex.load_case)
     rows = [row("starts / feasible starts", None, [res.n_starts, res.n_feasible],
-                "Latin-hypercube starts, SLSQP with the selection conditions as constraints", 0)]
+                "seeded and Latin-hypercube starts, SLSQP with the selection conditions as constraints; a start "
+                "whose answer misses the order margins and is not solved again with them (its answer, without "
+                "them, already above the best) is not feasible", 0)]
     if res.constraints_hold:
         im = res.mechanism
         out["mechanisms"]["integrated"] = mech_dict(im, objective_26=float(res.objective))
