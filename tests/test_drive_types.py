@@ -12,6 +12,7 @@ import numpy as np
 import pytest
 
 import fourbar
+from fourbar.__main__ import main
 from fourbar.design.posefile import read_poses
 from oracles import scan_pose_error
 
@@ -254,3 +255,32 @@ def test_synthesize_with_bounds_does_not_depend_on_where_the_frame_is(shift, sca
     np.testing.assert_allclose(m.fun / scale ** 4, a.fun, rtol=1e-8)
     np.testing.assert_allclose(m.x, a.x * scale + t8[:, 0], atol=1e-6 * size * scale)
     assert a.success == m.success and a.reached == m.reached
+
+
+FIVE_POSES = "# units: mm\nx,y,angle\n0,0,90\n30,45,60\n80,70,30\n130,60,0\n170,20,-20\n"
+
+
+def test_a_shortest_link_is_held_and_checked(tmp_path, capsys):
+    """min_link: no link shorter than it (a constraint of the program, re-checked on the FourBar).
+    On this 5-pose set (mm) the best design without it has a 0.98 mm ground and a 1.3 mm coupler
+    (above the 1 % degeneracy threshold); with min_link=5 every link, measured afresh from the
+    pivots, is at least 5 mm, the margins are named, and the design command says it."""
+    (tmp_path / "five.csv").write_text(FIVE_POSES)
+    pts = read_poses(tmp_path / "five.csv").points
+
+    def links(res):
+        a0, a1, b0, b1 = np.reshape(res.x, (4, 2))
+        return np.linalg.norm([a1 - a0, b1 - a1, b1 - b0, b0 - a0], axis=1)
+    free = fourbar.integrated_synthesis(pts, None, grashof=None, n_starts=16, progress=False)
+    assert links(free).min() < 5.0
+    held = fourbar.integrated_synthesis(pts, None, grashof=None, n_starts=16, progress=False, min_link=5.0)
+    assert held.constraints_hold, held.message
+    assert links(held).min() >= 5.0 * (1 - 1e-6)
+    names = [f"link: {k} >= min_link" for k in ("crank", "coupler", "follower", "ground")]
+    assert all(n in held.margins and held.margins[n] >= -1e-8 for n in names)
+    with pytest.raises(ValueError, match="min_link"):
+        fourbar.integrated_synthesis(pts, None, n_starts=2, progress=False, min_link=-1.0)
+    assert main(["design", str(tmp_path / "five.csv"), "--starts", "16", "--min-link", "5"]) in (0, 1)
+    assert "(shortest allowed 5 mm)" in capsys.readouterr().out
+    assert main(["design", str(tmp_path / "five.csv"), "--min-link", "-2"]) == 2
+    assert "--min-link must be a finite length >= 0" in capsys.readouterr().err

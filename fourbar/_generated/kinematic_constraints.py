@@ -443,6 +443,137 @@ def double_crank_jacobian(a0x, a0y, a1x, a1y, b0x, b0y, b1x, b1y):
     return out
 
 
+def link_margins(a0x, a0y, a1x, a1y, b0x, b0y, b1x, b1y, min_link):
+    """(L_k - min_link) / perimeter for crank, coupler, follower, ground of the design X: all >= 0 iff
+    no link is shorter than min_link. Shape (..., 4).
+    """
+    a0x, a0y, a1x, a1y, b0x, b0y, b1x, b1y, min_link = _as_arrays(a0x, a0y, a1x, a1y, b0x, b0y, b1x, b1y, min_link)
+    x0 = numpy.sqrt((a0x - a1x)**2 + (a0y - a1y)**2)
+    x1 = numpy.sqrt((a0x - b0x)**2 + (a0y - b0y)**2)
+    x2 = -b1x
+    x3 = -b1y
+    x4 = numpy.sqrt((a1x + x2)**2 + (a1y + x3)**2)
+    x5 = numpy.sqrt((b0x + x2)**2 + (b0y + x3)**2)
+    x6 = (x0 + x1 + x4 + x5)**(-1.0)
+    out = numpy.empty(_broadcast_shape(a0x, a0y, a1x, a1y, b0x, b0y, b1x, b1y, min_link) + (4,))
+    out[..., 0] = -x6*(min_link - x0)
+    out[..., 1] = -x6*(min_link - x4)
+    out[..., 2] = -x6*(min_link - x5)
+    out[..., 3] = -x6*(min_link - x1)
+    return out
+
+
+def link_margins_jacobian(a0x, a0y, a1x, a1y, b0x, b0y, b1x, b1y, min_link):
+    """Exact Jacobian of link_margins with respect to X; shape (..., 4, 8).
+    """
+    a0x, a0y, a1x, a1y, b0x, b0y, b1x, b1y, min_link = _as_arrays(a0x, a0y, a1x, a1y, b0x, b0y, b1x, b1y, min_link)
+    x0 = a0x - a1x
+    x1 = a0y - a1y
+    x2 = numpy.sqrt(x0**2 + x1**2)
+    x3 = a0x - b0x
+    x4 = a0y - b0y
+    x5 = numpy.sqrt(x3**2 + x4**2)
+    x6 = -b1x
+    x7 = a1x + x6
+    x8 = -b1y
+    x9 = a1y + x8
+    x10 = numpy.sqrt(x7**2 + x9**2)
+    x11 = b0x + x6
+    x12 = b0y + x8
+    x13 = numpy.sqrt(x11**2 + x12**2)
+    x14 = x10 + x13 + x2 + x5
+    x15 = x14**(-1.0)
+    x16 = x2**(-1.0)
+    x17 = x0*x16
+    x18 = x5**(-1.0)
+    x19 = x18*x3
+    x20 = x17 + x19
+    x21 = min_link - x2
+    x22 = x15*x21
+    x23 = x1*x16
+    x24 = x18*x4
+    x25 = x23 + x24
+    x26 = -x0
+    x27 = -x1
+    x28 = numpy.sqrt(x26**2 + x27**2)
+    x29 = min_link - x28
+    x30 = x28**(-1.0)
+    x31 = -x7
+    x32 = -x9
+    x33 = numpy.sqrt(x31**2 + x32**2)
+    x34 = x33**(-1.0)
+    x35 = x13**(-1.0)
+    x36 = x11*x35
+    x37 = -x19 + x36
+    x38 = x14**(-2.0)
+    x39 = x21*x38
+    x40 = x12*x35
+    x41 = -x24 + x40
+    x42 = x10**(-1.0)
+    x43 = x42*x7
+    x44 = x36 + x43
+    x45 = x42*x9
+    x46 = x40 + x45
+    x47 = min_link - x10
+    x48 = x38*x47
+    x49 = -x17 + x43
+    x50 = x15*x47
+    x51 = -x23 + x45
+    x52 = min_link - x33
+    x53 = -x11
+    x54 = -x12
+    x55 = numpy.sqrt(x53**2 + x54**2)
+    x56 = x55**(-1.0)
+    x57 = x31*x34 + x53*x56
+    x58 = x32*x34 + x54*x56
+    x59 = min_link - x13
+    x60 = x38*x59
+    x61 = x15*x59
+    x62 = min_link - x55
+    x63 = min_link - x5
+    x64 = x15*x63
+    x65 = x38*x63
+    x66 = -x3
+    x67 = -x4
+    x68 = numpy.sqrt(x66**2 + x67**2)
+    x69 = min_link - x68
+    x70 = x68**(-1.0)
+    out = numpy.empty(_broadcast_shape(a0x, a0y, a1x, a1y, b0x, b0y, b1x, b1y, min_link) + (4, 8))
+    out[..., 0, 0] = x15*(x17 + x20*x22)
+    out[..., 0, 1] = x15*(x22*x25 + x23)
+    out[..., 0, 2] = x15*(x15*x29*(x26*x30 + x34*x7) - x17)
+    out[..., 0, 3] = x15*(x15*x29*(x27*x30 + x34*x9) - x23)
+    out[..., 0, 4] = x37*x39
+    out[..., 0, 5] = x39*x41
+    out[..., 0, 6] = -x39*x44
+    out[..., 0, 7] = -x39*x46
+    out[..., 1, 0] = x20*x48
+    out[..., 1, 1] = x25*x48
+    out[..., 1, 2] = x15*(x43 + x49*x50)
+    out[..., 1, 3] = x15*(x45 + x50*x51)
+    out[..., 1, 4] = x37*x48
+    out[..., 1, 5] = x41*x48
+    out[..., 1, 6] = x15*(x15*x52*x57 - x43)
+    out[..., 1, 7] = x15*(x15*x52*x58 - x45)
+    out[..., 2, 0] = x20*x60
+    out[..., 2, 1] = x25*x60
+    out[..., 2, 2] = x49*x60
+    out[..., 2, 3] = x51*x60
+    out[..., 2, 4] = x15*(x36 + x37*x61)
+    out[..., 2, 5] = x15*(x40 + x41*x61)
+    out[..., 2, 6] = x15*(x15*x57*x62 - x36)
+    out[..., 2, 7] = x15*(x15*x58*x62 - x40)
+    out[..., 3, 0] = x15*(x19 + x20*x64)
+    out[..., 3, 1] = x15*(x24 + x25*x64)
+    out[..., 3, 2] = x49*x65
+    out[..., 3, 3] = x51*x65
+    out[..., 3, 4] = x15*(x15*x69*(x11*x56 + x66*x70) - x19)
+    out[..., 3, 5] = x15*(x15*x69*(x12*x56 + x67*x70) - x24)
+    out[..., 3, 6] = -x44*x65
+    out[..., 3, 7] = -x46*x65
+    return out
+
+
 def transmission_margins(a0x, a0y, a1x, a1y, b0x, b0y, b1x, b1y, mu_min, mu_max):
     """(cos(mu_min) - cos mu at d = |g - r|, cos mu at d = g + r - cos(mu_max)), limits in radians:
     both >= 0 iff mu_min <= mu <= mu_max over a full turn of the crank. Shape (..., 2).

@@ -82,7 +82,9 @@ class Design:
         lines = [f"worst pose error: {np.nanmax(self.pose_error):.4g}{sp} (pose {worst}); worst rotation error "
                  f"{turned}; tolerance {self.pose_tolerance:.4g}{sp}: " + ("poses reached" if self.reached else "POSES MISSED")]
         ll = self.link_lengths()
-        lines.append("links: " + ", ".join(f"{k} {v:.5g}{sp}" for k, v in ll.items()))
+        ml = self.inputs.get("min_link")
+        lines.append("links: " + ", ".join(f"{k} {v:.5g}{sp}" for k, v in ll.items())
+                     + (f" (shortest allowed {ml:.5g}{sp})" if ml else ""))
         lo, hi = self.transmission_range
         over = "over part of a turn, through the poses" if self.drive == "part of a turn" else "through a full turn"
         if np.isfinite(lo) and np.isfinite(hi):

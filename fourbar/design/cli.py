@@ -37,6 +37,10 @@ def add_parser(sub):
                         "noisy poses), or eq 3 for exact data and rigid fits for rounded data (auto)")
     p.add_argument("--pose-tolerance", type=float, default=None,
                    help="largest acceptable pose error (length); default 1e-3 of the poses' size")
+    p.add_argument("--min-link", type=float, default=None,
+                   help="shortest link length allowed (length), e.g. what can be built: a constraint on crank, "
+                        "coupler, follower and ground; default none (only links under 1 %% of the poses' size are "
+                        "refused as degenerate)")
     g = p.add_argument_group("load case (all of --force, --E, --crank-diameter, --follower-diameter, --tau-max, "
                              "--delta-max together; none: a kinematic design)")
     g.add_argument("--force", type=float, nargs=2, metavar=("FX", "FY"), help="force on the coupler")
@@ -116,6 +120,8 @@ def _validate(ns):
         raise _BadInput(f"need 0 <= --mu-min < --mu-max <= 180 (deg), got {ns.mu_min} and {ns.mu_max}")
     if ns.pose_tolerance is not None and not ns.pose_tolerance > 0:
         raise _BadInput(f"--pose-tolerance must be positive, got {ns.pose_tolerance}")
+    if ns.min_link is not None and not 0.0 <= ns.min_link < float("inf"):
+        raise _BadInput(f"--min-link must be a finite length >= 0, got {ns.min_link}")
     for name in ("json", "dxf", "svg", "csv"):
         _check_output(getattr(ns, name))
     _check_output(ns.figures, is_dir=True)
@@ -148,7 +154,7 @@ def run(ns):
     try:
         design = make_design(pf.points, lc, grashof=None if ns.grashof == "any" else ns.grashof, mu_min=ns.mu_min, mu_max=ns.mu_max,
                              n_starts=ns.starts, seed=ns.seed, pose_tolerance=ns.pose_tolerance, units=pf.units,
-                             displacements=ns.displacements)
+                             displacements=ns.displacements, min_link=ns.min_link)
     except ValueError as exc:           # e.g. poses that are no rigid motions: named by file and row
         print(f"error: {pf.name_rows(str(exc))}", file=sys.stderr)
         return 2

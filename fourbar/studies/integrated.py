@@ -56,7 +56,7 @@ from ..synthesis.lockstep import VALUES
 from .integrated_lockstep import run_starts
 from ..model.reach import PoseError, pose_error  # noqa: F401  (fourbar.integrated.pose_error)
 from .integrated_result import DRIVES, IntegratedResult, loaded_pose_errors  # noqa: F401  (DRIVES: a name of this module)
-from .integrated_check import PATH_SAMPLES, _degenerate, _verify  # noqa: F401
+from .integrated_check import PATH_SAMPLES, _Checks, _degenerate, _verify  # noqa: F401
 from ..synthesis.result import infeasible_where_reached
 
 __all__ = ["PoseError", "IntegratedResult", "pose_error", "integrated_synthesis", "FEASIBILITY_TOL"]
@@ -119,23 +119,6 @@ def _starts(pts, D, n_starts, seed, bounds):
     return X, n_exact
 
 
-class _Checks:
-    """The independent FourBar check (`_verify`) of the starts' designs, each made once:
-    ``of(task, run)`` -> (the start's program with the run's signs, the check)."""
-
-    def __init__(self):
-        self.done = {}
-
-    def of(self, task, run):
-        if id(run) not in self.done:          # the run is kept with its check: its id stays its own
-            prob = Start(replace(task, signs=(run.branch, run.order)))
-            self.done[id(run)] = (run, prob, _verify(prob, run.x, task.grashof))
-        return self.done[id(run)][1:]
-
-    def passes(self, task, run):
-        return not self.of(task, run)[1].failed
-
-
 def _run_all(tasks, executor, progress, what, checks):
     """(The `Run` of every task, the number of second solves skipped): whole starts mapped by the
     executor, else all in lock-step (:func:`fourbar.studies.integrated_lockstep.run_starts`); first
@@ -177,7 +160,8 @@ def _run_all(tasks, executor, progress, what, checks):
 
 def integrated_synthesis(points, load_case, grashof="crank-rocker", mu_min=40.0, mu_max=140.0, n_starts=64,
                          seed=0, bounds=None, executor=None, order=True, margin=1e-3, displacements="auto",
-                         options=None, pose_tolerance=None, progress=None, compensate_deflection=False):
+                         options=None, pose_tolerance=None, progress=None, compensate_deflection=False,
+                         min_link=None):
     """Multi-start synthesis with the selection conditions as constraints (module notes).
 
     Parameters
@@ -232,6 +216,10 @@ def integrated_synthesis(points, load_case, grashof="crank-rocker", mu_min=40.0,
     compensate_deflection : bool
         As in :func:`fourbar.synthesize`: objective 26 on the links deflected by the load (needs a
         load case); the selection conditions stay on the design vector's links.
+    min_link : float, optional
+        The shortest link length allowed (the poses' unit), e.g. what can be built: a constraint
+        ``(L - min_link) / perimeter >= 0`` on crank, coupler, follower and ground, re-checked on
+        the FourBar. Default: none (only a degenerate link, under 1 % of the poses' size, is refused).
 
     Returns
     -------
@@ -268,6 +256,9 @@ def integrated_synthesis(points, load_case, grashof="crank-rocker", mu_min=40.0,
     if executor is not None and not hasattr(executor, "map"):
         raise ValueError(f"executor must have a .map method (concurrent.futures.Executor), got {type(executor).__name__}")
     tol = None if pose_tolerance is None else number(pose_tolerance, "pose_tolerance", positive=True)
+    min_link = 0.0 if min_link is None else number(min_link, "min_link")
+    if not min_link >= 0.0:
+        raise ValueError(f"min_link must be a length >= 0 (the poses' unit; None or 0: no limit), got {min_link!r}")
     compensate = _compensate(compensate_deflection, load_case)
     D_user, d_note = choose_displacements(pts, displacements)
     # the search runs in the poses' own frame and unit (seeds.CanonicalFrame), the report in the user's
@@ -282,7 +273,7 @@ def integrated_synthesis(points, load_case, grashof="crank-rocker", mu_min=40.0,
     xbounds = _frame(P, None)[3] if b is None else tuple(map(tuple, b))
     starts, n_exact = _starts(P, D, n_starts, seed, b)
     tasks = [Task(P, D, lc, x0, xbounds, program, (mu_min, mu_max), margin, length, bool(order), opts,
-                  compensate=compensate) for program in programs for x0 in starts]
+                  compensate=compensate, min_link=min_link / frame.size) for program in programs for x0 in starts]
     checks = _Checks()
     runs, skipped = _run_all(tasks, executor, progress, f"integrated synthesis ({', '.join(programs)})", checks)
     feasible = sorted((k for k, r in enumerate(runs) if r.feasible),   # exact solutions tie: the more compact
@@ -322,7 +313,7 @@ def integrated_synthesis(points, load_case, grashof="crank-rocker", mu_min=40.0,
         x = frame.design(x)
         centre, rotation, length_u, zbounds = _frame(pts, user_bounds)
         user = replace(tasks[k], points=pts, D=D_user, load_case=load_case, centre=centre, rotation=rotation,
-                       length=length_u, bounds=zbounds, signs=(runs[k].branch, runs[k].order))
+                       length=length_u, bounds=zbounds, signs=(runs[k].branch, runs[k].order), min_link=min_link)
         prob = Start(user)
         check = _verify(prob, x, grashof)
         with np.errstate(all="ignore"):          # the margins on the user's own poses decide (not the frame's)
@@ -390,6 +381,8 @@ def _finish(prob, x, ok, n, n_feas, objs, msg, check, pose_tolerance, displaceme
         margins["transmission where the crank passes the ground line: mu >= mu_min"] = tr[2 * N]
         margins["transmission where the crank passes the ground line: mu <= mu_max"] = tr[2 * N + 1]
     margins["branch"] = e.branch[0]
+    if e.links is not None:
+        margins.update({f"link: {name} >= min_link": v for name, v in zip(LINK_NAMES, e.links[0])})
     if e.order_step is not None:
         margins["order: step"], margins["order: total < one turn"] = e.order_step[0], e.order_total[0][0]
     mech = {k: x[2 * i:2 * i + 2].copy() for i, k in enumerate(("a0", "a1", "b0", "b1"))}

@@ -3,13 +3,14 @@ each chosen design is rebuilt as a :class:`fourbar.model.kinematics.FourBar` and
 transmission angle over the motion used, branch and order defects and link lengths are measured
 afresh, against the conditions of its start's program (:mod:`fourbar.studies.integrated_program`).
 """
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 
 from ..model.kinematics import FourBar, transmission_angle_from_diagonal
+from ..model.limits import MARGIN_TOL
 from ..synthesis.seeds import DEGENERATE_LINK, pose_frame
-from .integrated_program import _collinear_passed
+from .integrated_program import Start, _collinear_passed
 from .integrated_result import DRIVES
 
 __all__ = ["PATH_SAMPLES"]
@@ -43,6 +44,14 @@ def _motion_used(fb, theta, branch, direction):
     return np.concatenate(path) if path else th
 
 
+def _short_links(fb, task):
+    """A failed check naming the links shorter than the task's ``min_link`` (to the margins'
+    tolerance, MARGIN_TOL of the perimeter), else ""."""
+    L = fb.link_lengths
+    short = [f"{k} {v:.4g}" for k, v in L.items() if v < task.min_link - MARGIN_TOL * sum(L.values())]
+    return f"links shorter than min_link {task.min_link:.4g}: {', '.join(short)}" if short else ""
+
+
 def _degenerate(fb, task):
     """A message if a link is shorter than DEGENERATE_LINK times the poses' RMS size (no four-bar
     to build: e.g. both fixed pivots on one point), else ""."""
@@ -59,14 +68,14 @@ def _verify(prob, x, grashof, tol=1e-6):
     except ValueError as exc:
         return _Check(None, "invalid", (np.nan, np.nan), True, True, (f"invalid mechanism: {exc}",))
     gtype = fb.grashof_type
-    degenerate = _degenerate(fb, t)
+    degenerate, short = _degenerate(fb, t), _short_links(fb, t)
     if t.grashof in ("crank-rocker", "double-crank"):
         drive = DRIVES[0]
         lo, hi = fb.transmission_angle_range()
         ca = fb.crank_angles(t.D)
         checks = {"grashof type": gtype == t.grashof, "transmission range": lo >= t.mu[0] - tol and hi <= t.mu[1] + tol,
                   "branch defect": not ca.branch_defect, "order defect": not (t.order and ca.order_defect),
-                  degenerate or "not degenerate": not degenerate}
+                  degenerate or "not degenerate": not degenerate, short or "no link under min_link": not short}
         return _Check(fb, gtype, (lo, hi), ca.branch_defect, ca.order_defect,
                       tuple(k for k, v in checks.items() if not v), drive)
     drive = DRIVES[1]
@@ -88,6 +97,23 @@ def _verify(prob, x, grashof, tol=1e-6):
               "transmission range over the motion used": assembled and lo >= t.mu[0] - tol and hi <= t.mu[1] + tol,
               "branch defect": not ca.branch_defect, "order defect": not (t.order and ca.order_defect),
               "reaches every pose on its branch": bool(np.all(np.isfinite(ca.residual))),
-              degenerate or "not degenerate": not degenerate}
+              degenerate or "not degenerate": not degenerate, short or "no link under min_link": not short}
     return _Check(fb, gtype, (lo, hi), ca.branch_defect, ca.order_defect, tuple(k for k, v in checks.items() if not v),
                   drive)
+
+
+class _Checks:
+    """The independent FourBar check (`_verify`) of the starts' designs, each made once:
+    ``of(task, run)`` -> (the start's program with the run's signs, the check)."""
+
+    def __init__(self):
+        self.done = {}
+
+    def of(self, task, run):
+        if id(run) not in self.done:          # the run is kept with its check: its id stays its own
+            prob = Start(replace(task, signs=(run.branch, run.order)))
+            self.done[id(run)] = (run, prob, _verify(prob, run.x, task.grashof))
+        return self.done[id(run)][1:]
+
+    def passes(self, task, run):
+        return not self.of(task, run)[1].failed

@@ -27,7 +27,7 @@ def _program_key(start):
     if base is None:
         t = start.task
         base = start._program_key = (id(t.points), id(t.D), id(t.load_case), t.grashof, t.mu, t.margin, t.length,
-                                     t.grashof not in GRASHOF_MARGINS)
+                                     t.min_link, t.grashof not in GRASHOF_MARGINS)
     return base + (base[-1] and start.s_order is None,)
 
 

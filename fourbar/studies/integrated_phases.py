@@ -1,14 +1,15 @@
 """The integrated synthesis's two phases (:mod:`fourbar.studies.integrated`): every start's first
 solve (without the order margins), then the second solves (with them) still worth running
-(`second_solves`); in lock-step most of those start beside the first solves (`SecondSolveBar`).
+(`second_solves`); in lock-step most of those start beside the first solves (`SecondSolveBar`);
+and the task of the last run that polishes a near-exact answer (`polish_task`).
 The starts themselves: :mod:`fourbar.studies.integrated_program`.
 """
 from dataclasses import replace
 
-from ..synthesis.program import near_exact
+from ..synthesis.program import POLISH_OPTIONS, near_exact
 from ..synthesis.seeds import ranking_objective
 
-__all__ = ["SecondSolveBar", "second_solves"]
+__all__ = ["SecondSolveBar", "second_solves", "polish_task"]
 
 
 def _rank(task, run):
@@ -69,3 +70,11 @@ def second_solves(tasks, runs, passes=None):
         keep = [k for k, r in enumerate(runs) if r.needs_second]
     return [(k, replace(tasks[k], x0=runs[k].x, signs=(runs[k].branch, runs[k].order), second_solve=True))
             for k in keep]
+
+
+def polish_task(task, run):
+    """The task of a last SLSQP run from ``run`` with ``ftol=0`` (SLSQP's ftol is absolute), its
+    signs held, without the line-search stop (near an exact optimum with ftol 0, line searches run
+    out of trials as a matter of course: the run goes on to SLSQP's own stop or ``maxiter``)."""
+    return replace(task, x0=run.x, options={**task.options, **POLISH_OPTIONS},
+                   signs=(run.branch, run.order), line_search_stop=False)

@@ -16,6 +16,7 @@ generated code (:mod:`fourbar._generated.kinematic_constraints`, derived in
   keeps its gradient where a dead centre cannot close, so more starts reach feasibility (when
   this was chosen, on the paper's example: 32 of 64, against 29 with the clipped angle);
 - branch: ``s * sine >= margin`` at every pose, s the branch of the start's first pose;
+- links (with ``min_link``): ``(L_k - min_link) / perimeter >= 0`` for the four links;
 - order (once a direction s is chosen): ``s * sine > 0`` of every step and
   ``2 pi - s * (sum of the step angles) > 0``.
 
@@ -62,8 +63,7 @@ from ..model.poses import d_entries
 from ..synthesis import kernels, lockstep
 import fourbar.synthesis.compensation_kernels as compensation_kernels
 from ..synthesis.lockstep import BOTH, DERIVATIVES, VALUES
-from ..synthesis.program import POLISH_OPTIONS
-from .integrated_phases import SecondSolveBar, second_solves  # noqa: F401  (names of this module too)
+from .integrated_phases import SecondSolveBar, polish_task, second_solves  # noqa: F401  (names of this module too)
 from .integrated_stops import (LINE_SEARCH_FAILURES, LINE_SEARCH_TRIALS, STALL_ITERATIONS,  # noqa: F401
                                STALL_VIOLATION, _quiet, _Stall)
 
@@ -97,6 +97,7 @@ class Task:
     compensate: bool = False                 # the deflection-compensated objective (compensation_kernels)
     line_search_stop: bool = True            # `_Stall`'s line-search rule (off for the polish run)
     second_solve: bool = True                # False: a needed second solve is left to `second_solves`
+    min_link: float = 0.0                    # the shortest link allowed (task units; 0: none)
 
     def to_z(self, x):
         """Nondimensional variables of the design x (module notes); without a frame (``centre``
@@ -130,17 +131,20 @@ class Run:
 class SelectionMargins:
     """The selection margins of one design, with their Jacobians (m, 8): ``grashof`` (6; None for
     a rocking input), ``transmission`` (2: mu >= mu_min, mu <= mu_max over a crank's turn; 2 N for
-    a rocking input, at each pose), ``branch`` (N), and with an order sign ``order_step`` (N - 1)
-    and ``order_total`` (1); ``order_*`` None without."""
+    a rocking input, at each pose), ``branch`` (N), ``links`` (4, with a shortest link: None
+    without), and with an order sign ``order_step`` (N - 1) and ``order_total`` (1); ``order_*``
+    None without. Stacked in that order (the order margins last)."""
     grashof: tuple
     transmission: tuple
     branch: tuple
     order_step: tuple = None
     order_total: tuple = None
+    links: tuple = None
+
+    FIELDS = ("grashof", "transmission", "branch", "links", "order_step", "order_total")
 
     def parts(self):
-        return [p for p in (self.grashof, self.transmission, self.branch, self.order_step, self.order_total)
-                if p is not None]
+        return [p for p in (getattr(self, f) for f in self.FIELDS) if p is not None]
 
     def stacked(self):
         """(margins (..., m), Jacobian (..., m, 8)) of all parts, in the order of the fields (None
@@ -177,8 +181,8 @@ def selection_margins(x, task, s_branch, s_order, part=None):
     X = np.asarray(x, float)
     if X.ndim == 1:       # one design as a stack of one: the same array code (a 0-d design would take
         one = selection_margins(X[None], task, s_branch, s_order, part)  # numpy's scalar power, not sqrt)
-        return SelectionMargins(*(None if p is None else tuple(None if a is None else a[0] for a in p) for p in
-                                  (one.grashof, one.transmission, one.branch, one.order_step, one.order_total)))
+        return SelectionMargins(**{f: None if p is None else tuple(None if a is None else a[0] for a in p)
+                                   for f, p in ((f, getattr(one, f)) for f in SelectionMargins.FIELDS)})
     val, der = part != DERIVATIVES, part != VALUES
 
     def pair(value, jacobian):
@@ -191,6 +195,9 @@ def selection_margins(x, task, s_branch, s_order, part=None):
     ds = d_entries(task.D)
     out = dict(branch=pair(lambda: sb * _gk.branch_sine(*xp, *ds) - task.margin,
                            lambda: sb[..., None] * _gk.branch_sine_gradient(*xp, *ds)))
+    if task.min_link > 0:                                  # a shortest buildable link
+        out["links"] = pair(lambda: _gk.link_margins(*xs, task.min_link),
+                            lambda: _gk.link_margins_jacobian(*xs, task.min_link))
     if task.grashof in GRASHOF_MARGINS:
         value, jac = GRASHOF_MARGINS[task.grashof]
         out["grashof"] = pair(lambda: value(*xs) - task.margin, lambda: jac(*xs))
@@ -434,11 +441,3 @@ class Start:
 def run_start(task):
     """Module-level (picklable) worker: one `Task` -> its `Run`."""
     return Start(task).solve()
-
-
-def polish_task(task, run):
-    """The task of a last SLSQP run from ``run`` with ``ftol=0`` (SLSQP's ftol is absolute), its
-    signs held, without the line-search stop (near an exact optimum with ftol 0, line searches run
-    out of trials as a matter of course: the run goes on to SLSQP's own stop or ``maxiter``)."""
-    return replace(task, x0=run.x, options={**task.options, **POLISH_OPTIONS},
-                   signs=(run.branch, run.order), line_search_stop=False)

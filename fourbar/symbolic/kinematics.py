@@ -38,6 +38,9 @@ Branch: ``sin`` of the angle at a1_j from ``b0 - a1_j`` to ``b1_j - a1_j`` (``a1
 Its sign is the assembly branch at pose j (the sign :meth:`fourbar.kinematics.FourBar.crank_angles`
 uses); no branch defect means one sign at every pose, so ``s * sine >= margin`` for the branch s.
 
+Link length: ``(L_k - min_link) / P >= 0`` for every link (:func:`link_margins`), a designer's
+shortest buildable link.
+
 Order: the crank vector ``w_j = D_j a1 - a0`` at pose j. From pose j to pose k the crank turns by
 the angle ``atan2(w_j x w_k, w_j . w_k)`` in (-pi, pi]; ``w_j x w_k / (|w_j| |w_k|)`` is its sine
 (:func:`order_step`). The poses are met in order by a crank turning in direction s (+1 CCW) when
@@ -89,6 +92,18 @@ def grashof_margins(shortest):
         p, q = (m for m in others if m is not o)
         out.append((p + q - k - o) / P)
     return sp.Matrix(out)
+
+
+#: The shortest link length allowed (a design requirement; same unit as X).
+min_link = sp.symbols("min_link", positive=True)
+
+
+def link_margins():
+    """``(L_k - min_link) / P`` for the four links in :data:`LINKS` order (P the perimeter): all
+    >= 0 iff no link is shorter than ``min_link``; dimensionless, and of the scale of the Grashof
+    margins."""
+    P = sum(LENGTHS)
+    return sp.Matrix([(L - min_link) / P for L in LENGTHS])
 
 
 def grashof_table():

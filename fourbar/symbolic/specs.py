@@ -148,6 +148,11 @@ def kinematic_constraints_module():
                       "Double-crank (drag link) Grashof margins (row 3 of grashof_margins) of X; shape (..., 6)."),
                 sp_fn("double_crank_jacobian", X, k.jacobian(dc),
                       "Exact Jacobian of double_crank_margins with respect to X; shape (..., 6, 8)."),
+                sp_fn("link_margins", X + (k.min_link,), to_x(k.link_margins()),
+                      "(L_k - min_link) / perimeter for crank, coupler, follower, ground of the design X: all >= 0 iff\n"
+                      "no link is shorter than min_link. Shape (..., 4)."),
+                sp_fn("link_margins_jacobian", X + (k.min_link,), k.jacobian(to_x(k.link_margins())),
+                      "Exact Jacobian of link_margins with respect to X; shape (..., 4, 8)."),
                 sp_fn("transmission_margins", targs, tr,
                       "(cos(mu_min) - cos mu at d = |g - r|, cos mu at d = g + r - cos(mu_max)), limits in radians:\n"
                       "both >= 0 iff mu_min <= mu <= mu_max over a full turn of the crank. Shape (..., 2)."),
