@@ -350,7 +350,8 @@ def test_a_design_over_a_limit_where_it_is_gives_way_to_the_next_that_holds_ever
     lc = ex.load_case
     res = integrated_synthesis(ex.points, lc, grashof=None, displacements="affine", progress=False)
     assert res.success and not res.reached, res.message
-    assert "the better design that passes the FourBar check misses the poses and exceeds a limit" in res.message
+    assert ("the best design that passes the FourBar check (eq 26 = 0.01345, from the rocker program) misses the "
+            "poses and exceeds a limit where it is (deflection utilisation 1.001" in res.message), res.message
     T = torque_by_virtual_work(res.x, ex.points[0], res.pose_error.theta, lc.force)
     L = np.linalg.norm(res.x[2:4] - res.x[0:2])
     I = np.pi * lc.crank.diameter ** 4 / 64

@@ -48,7 +48,8 @@ def _assert_runs_equal(lock, seq):
     assert len(lock) == len(seq)
     for a, b in zip(lock, seq):
         np.testing.assert_array_equal(a.x, b.x)
-        assert (a.objective, a.feasible, a.branch, a.order) == (b.objective, b.feasible, b.branch, b.order)
+        assert (a.objective, a.feasible, a.branch, a.order, a.needs_second) == \
+            (b.objective, b.feasible, b.branch, b.order, b.needs_second)
 
 
 def _assert_results_equal(lock, seq):
@@ -220,8 +221,8 @@ def test_a_second_solve_left_to_the_second_phase_is_the_same_solve(monkeypatch):
     for k, r in enumerate(first):
         if k not in pending:
             np.testing.assert_array_equal(r.x, both[k].x)
-    second = ip.second_solves(tasks, [replace(r, objective=-np.inf) if k in pending else
-                                      replace(r, feasible=False) for k, r in enumerate(first)])
+    second = ip.second_solves(tasks, [r if k in pending else replace(r, feasible=False)    # no bar: every one
+                                      for k, r in enumerate(first)])
     assert [k for k, _ in second] == pending
     _assert_runs_equal([ip.run_start(t) for _, t in second], [both[k] for k in pending])
 
@@ -235,8 +236,8 @@ def test_second_solves_are_kept_below_the_best_design_that_passes_the_check():
     runs = [ip.Run(x, 5.0, True, 1.0, None), ip.Run(x + 1, 3.0, False, -1.0, 1.0, needs_second=True),
             ip.Run(x, 7.0, False, 1.0, -1.0, needs_second=True), ip.Run(x, 1.0, True, 1.0, None)]
     tasks = [replace(t, second_solve=False)] * 4
-    fails_last = lambda task, run: run.objective != 1.0          # noqa: E731
-    second = ip.second_solves(tasks, runs, fails_last)
+    passes = lambda task, run: run.objective != 1.0              # noqa: E731  (the design at 1.0 fails)
+    second = ip.second_solves(tasks, runs, passes)
     assert [k for k, _ in second] == [1]
     task = second[0][1]
     np.testing.assert_array_equal(task.x0, x + 1)
@@ -246,6 +247,8 @@ def test_second_solves_are_kept_below_the_best_design_that_passes_the_check():
     exact = [replace(runs[0], objective=1e-9)] + runs[1:3]       # 1e-9: ftol 1e-12 > 1e-8 of it
     assert [k for k, _ in ip.second_solves(tasks[:3], exact)] == [1, 2]
     assert [k for k, _ in ip.second_solves(tasks[:3], [replace(runs[0], objective=1e-3)] + runs[1:3])] == []
+    ftol0 = [replace(t, options={"ftol": 0.0}) for t in tasks[:3]]          # exact (1e-20) without near_exact
+    assert [k for k, _ in ip.second_solves(ftol0, [replace(runs[0], objective=1e-20)] + runs[1:3])] == [1, 2]
 
 
 def test_second_solves_run_beside_the_first_ones_give_the_two_phases_answer(monkeypatch):

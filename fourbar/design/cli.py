@@ -138,7 +138,8 @@ def _validate(ns):
                         "--crank-diameter, --follower-diameter, --tau-max, --delta-max)")
     pf = read_poses(ns.poses, load_at=ns.load_at if ns.load_at is not None else (0.0, 0.0), units=ns.units)
     if ns.load_at is not None and pf.layout == "points":
-        raise _BadInput("--load-at applies to x, y, angle pose files; in a px..ry file the load acts at q")
+        raise _BadInput("--load-at applies to x, y, angle pose files; in a px..ry file (or a design's JSON) the load "
+                        "acts at q")
     return pf, lc
 
 

@@ -111,6 +111,8 @@ def _rows_json(path):
         design = "poses" not in data and "points" in data and "mechanism" in data
         if design and isinstance(units, dict):         # a design's record: its length unit
             units = units.get("length", "")
+            if not isinstance(units, str):
+                raise PoseFileError(f"{path}: a design's 'units' 'length' must be a string such as \"mm\", got {units!r}")
         if not isinstance(units, str):
             raise PoseFileError(f"{path}: 'units' must be a string such as \"mm\", got {units!r}")
         data = _design_rows(path, data["points"]) if design else data.get("poses")

@@ -147,9 +147,10 @@ def _run_all(tasks, executor, progress, what, checks):
                 runs[k] = done[k]
             else:
                 second.append((k, t))
-        if bar is not None and second:
-            bar.total += len(second)
-            bar.refresh()
+        if bar is not None and second:     # (reset: the notebook widget's end moves too)
+            n = bar.n
+            bar.reset(total=bar.total + len(second))
+            bar.update(n)
         for (k, _), r in zip(second, run([t for _, t in second])):
             runs[k] = r
         return runs, sum(r.needs_second for r in runs)
@@ -228,7 +229,8 @@ def integrated_synthesis(points, load_case, grashof="crank-rocker", mu_min=40.0,
         (on a near-exact problem polished by a last SLSQP run with ``ftol=0``,
         :data:`POLISH_RELATIVE`), with its pose error; if it misses the poses and exceeds a limit
         at the configurations it reaches, the next such design (of :data:`WHERE_REACHED_TRIES`
-        distinct ones) that holds every limit there, the message saying so. ``success``: the
+        distinct ones) that holds every limit there, the message saying so (the second solves
+        left out below the first design are not revisited for it). ``success``: the
         constraints hold and the check passes, and where the poses are missed the limits hold at
         the configurations the mechanism reaches too; ``reached``: the poses are reached within
         ``pose_tolerance``; a miss is stated in the message with its number.
@@ -299,8 +301,9 @@ def integrated_synthesis(points, load_case, grashof="crank-rocker", mu_min=40.0,
            if feasible else f"no feasible start among {len(runs)}{f' ({each})' if each else ''}; reporting the start "
            f"with {by}")
     if skipped:
-        msg += (f"; {skipped} start{'s' * (skipped > 1)} not solved again with the order margins (without them already "
-                "above the best feasible start)")
+        msg += (f"; {skipped} start{'s' * (skipped > 1)} missed the order margins and {'were' if skipped > 1 else 'was'} "
+                "not solved again with the order margins: without them already no better than the best feasible design "
+                "that passes the FourBar check (counted as not feasible)")
     if feasible and rejected == len(feasible):
         msg += f"; all failed the FourBar check, the best with: {', '.join(check.failed)}"
     elif feasible and rejected:
@@ -311,6 +314,8 @@ def integrated_synthesis(points, load_case, grashof="crank-rocker", mu_min=40.0,
         unit, against the user's poses."""
         ok = runs[k].feasible
         x = frame.design(x)
+        if user_bounds is not None:           # the frame's rounding of the bounds: within the user's own
+            x = np.clip(x, user_bounds[:, 0], user_bounds[:, 1])
         centre, rotation, length_u, zbounds = _frame(pts, user_bounds)
         user = replace(tasks[k], points=pts, D=D_user, load_case=load_case, centre=centre, rotation=rotation,
                        length=length_u, bounds=zbounds, signs=(runs[k].branch, runs[k].order), min_link=min_link)
@@ -333,18 +338,21 @@ def integrated_synthesis(points, load_case, grashof="crank-rocker", mu_min=40.0,
         # it misses the poses and, where it actually is, exceeds a limit: the next designs that pass
         # the check, in order, may hold them (WHERE_REACHED_TRIES of them)
         tried, later = [runs[k].x], []
-        for j in feasible[feasible.index(k) + 1:]:         # other designs (many starts end at one)
+        for j in feasible[feasible.index(k) + 1:]:   # other designs (many starts end at one: 1e-4 of the size apart)
             if len(later) < WHERE_REACHED_TRIES and not checked(j)[2].failed and \
-                    min(np.max(np.abs(runs[j].x - t)) for t in tried) > 1e-6:
+                    min(np.max(np.abs(runs[j].x - t)) for t in tried) > 1e-4:
                 tried.append(runs[j].x)
                 later.append(j)
+        why = infeasible_where_reached(res.pose_error, load_case, res.reached).replace("not feasible where the mechanism "
+                                                                                       "is: ", "")
+        first = (f"; the best design that passes the FourBar check (eq 26 = {res.objective:.4g}, from the "
+                 f"{tasks[k].grashof} program) misses the poses and exceeds a limit where it is ({why})")
         for n, j in enumerate(later, 1):
-            alt = report(j, runs[j].x, (f"; the {n} better designs that pass the FourBar check miss the poses and exceed "
-                                        "a limit at the configurations they reach") if n > 1 else
-                         ("; the better design that passes the FourBar check misses the poses and exceeds a limit at "
-                          "the configurations it reaches"))
+            alt = report(j, runs[j].x, first + (f", and so do the {n - 1} next" if n > 1 else "") + "; reporting the next")
             if alt.success:
                 return alt
+            if not alt.constraints_hold:        # failed otherwise on the user's own poses: no "next" to count
+                break
     return res
 
 

@@ -72,7 +72,7 @@ def run_starts(tasks, on_done=None, passes=None):
     called as each start finishes. Options the lock-step SLSQP does not know: one after another.
     With ``passes`` (the independent check, for tasks with ``second_solve`` False): ``(runs,
     speculative)``, the second solves started beside the first ones
-    (:class:`fourbar.studies.integrated_program.SecondSolveBar`)."""
+    (:class:`fourbar.studies.integrated_phases.SecondSolveBar`)."""
     starts = [Start(t) for t in tasks]
     if not all(lockstep.driver_available(t.options) for t in tasks):
         runs = []

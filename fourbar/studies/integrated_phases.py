@@ -17,8 +17,10 @@ def _rank(task, run):
     return ranking_objective(run.objective, task.length)
 
 
-def _near_exact(task, run):
-    return near_exact(task.options.get("ftol", 1e-6), run.objective / task.length ** 4)
+def _exact(task, run):
+    """Whether a run's design is exact or near-exact (an exact problem: exact designs tie, the more
+    compact wins): `ranking_objective` 0, or :func:`fourbar.synthesis.program.near_exact`."""
+    return _rank(task, run) == 0.0 or near_exact(task.options.get("ftol", 1e-6), run.objective / task.length ** 4)
 
 
 class SecondSolveBar:
@@ -40,7 +42,7 @@ class SecondSolveBar:
             self.best = (task, run)
 
     def skips(self, task, run):
-        return self.best is not None and not _near_exact(*self.best) and _rank(task, run) >= _rank(*self.best)
+        return self.best is not None and not _exact(*self.best) and _rank(task, run) >= _rank(*self.best)
 
 
 def second_solves(tasks, runs, passes=None):
@@ -49,7 +51,7 @@ def second_solves(tasks, runs, passes=None):
     first solve, without the order margins, ended below the best objective 26 (`ranking_objective`)
     of the feasible starts whose designs pass ``passes(task, run)`` (the independent check: a
     design that meets the margins but fails it, e.g. a degenerate one, sets no bar); every one
-    where that best is near-exact (:func:`fourbar.synthesis.program.near_exact`: an exact problem,
+    where that best is exact or near-exact (:func:`fourbar.synthesis.program.near_exact`: an exact problem,
     whose exact designs tie and the more compact wins; on a 4-pose set, a continuum of exact
     designs, skipping them took the perimeter of the design found from 592 to 662). A second
     solve adds constraints to the first's program and starts at its answer. On the 21
@@ -63,7 +65,7 @@ def second_solves(tasks, runs, passes=None):
         return _rank(tasks[k], runs[k])
     feasible = sorted((k for k, r in enumerate(runs) if r.feasible), key=rank)
     best = next((k for k in feasible if passes is None or passes(tasks[k], runs[k])), None)
-    if best is not None and not _near_exact(tasks[best], runs[best]):
+    if best is not None and not _exact(tasks[best], runs[best]):
         bar = rank(best)
         keep = [k for k, r in enumerate(runs) if r.needs_second and rank(k) < bar]
     else:                         # no bar, or an exact problem: every second solve

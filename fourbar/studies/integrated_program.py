@@ -124,7 +124,6 @@ class Run:
     branch: float
     order: float
     needs_second: bool = False
-    converged: bool = False                  # its last solve ended at SLSQP's own stop (status 0)
 
 
 @dataclass(frozen=True, eq=False)
@@ -305,7 +304,6 @@ class Start:
         self.lockstep, self.on_done, self._vkey, self._dkey, self._accepted = False, None, None, None, None
         self.pending = False                     # a second solve needed and left undone (`Run.needs_second`)
         self.board, self.first, self._final = None, None, None   # lock-step's `SecondSolveBar`; `final`
-        self.converged = False                   # the last solve ended at SLSQP's own stop
         self._dxdz = None if task.centre is None else task.length * task.rotation       # x = c + L R z
 
     def margins(self, x, s_order=False, part=None):
@@ -376,7 +374,6 @@ class Start:
         # untried; the last point SLSQP accepted is the start's answer
         z = self._accepted if res.status == 99 and self._accepted is not None else res.x
         self.nit, self.n_solves = self.nit + int(res.get("nit", 0)), self.n_solves + 1
-        self.converged = res.status == 0               # SLSQP's own stop (not `_Stall`'s, not maxiter)
         ok = bool(np.all(np.isfinite(z)) and np.all((yield from self._values(z))[1] >= -FEASIBILITY_TOL))
         return t.to_x(z), ok
 
@@ -428,8 +425,7 @@ class Start:
         stopped start's design may lock up under the load: no NaN, no warning)."""
         with np.errstate(all="ignore"):
             f = float(_objective(self.x, self.task, 0))
-        return Run(self.x, f if np.isfinite(f) else float("inf"), self.ok, self.s_branch, self.s_order, self.pending,
-                   self.converged)
+        return Run(self.x, f if np.isfinite(f) else float("inf"), self.ok, self.s_branch, self.s_order, self.pending)
 
     def solve(self):
         """The start's `Run`, its solves one after another, evaluated directly (as in lock-step,
