@@ -19,6 +19,7 @@ from fourbar.design.posefile import read_poses
 from fourbar.studies import integrated as integrated_module
 from fourbar.studies import integrated_lockstep as il
 from fourbar.studies import integrated_program as ip
+from fourbar.studies import integrated_race as race
 from fourbar.studies import integrated_stops as stops
 
 PROBLEMS = Path(__file__).resolve().parents[1] / "benchmarks" / "problems"
@@ -44,12 +45,18 @@ def _tasks(monkeypatch, *args, **kwargs):
     return seen
 
 
+def _one_after_another(tasks):
+    """The runs of the tasks one at a time, with the race as an executor runs it (probes, then the
+    winners again: integrated_race.race_starts)."""
+    return race.race_starts(tasks, lambda batch: [ip.run_start(t) for t in batch])
+
+
 def _assert_runs_equal(lock, seq):
     assert len(lock) == len(seq)
     for a, b in zip(lock, seq):
         np.testing.assert_array_equal(a.x, b.x)
-        assert (a.objective, a.feasible, a.branch, a.order, a.needs_second) == \
-            (b.objective, b.feasible, b.branch, b.order, b.needs_second)
+        assert (a.objective, a.feasible, a.branch, a.order, a.needs_second, a.race, a.raced_out) == \
+            (b.objective, b.feasible, b.branch, b.order, b.needs_second, b.race, b.raced_out)
 
 
 def _assert_results_equal(lock, seq):
@@ -62,9 +69,11 @@ def test_paper_example_lockstep_equals_sequential(monkeypatch):
     ex = fourbar.examples.paper_example()
     kw = dict(n_starts=8, seed=3, displacements="affine")
     tasks = _tasks(monkeypatch, ex.points, ex.load_case, **kw)
-    lock, seq = il.run_starts(tasks), [ip.run_start(t) for t in tasks]
+    lock, seq = il.run_starts(tasks), _one_after_another(tasks)
     _assert_runs_equal(lock, seq)
     assert any(r.feasible for r in lock) and any(r.order is not None for r in lock)
+    # the race held some starts at its iteration: it stopped some and let others go on
+    assert any(r.raced_out for r in lock) and any(r.race is not None and not r.raced_out for r in lock)
     _assert_results_equal(fourbar.integrated_synthesis(ex.points, ex.load_case, progress=False, **kw),
                           fourbar.integrated_synthesis(ex.points, ex.load_case, progress=False,
                                                        executor=_OneAfterAnother(), **kw))
@@ -77,7 +86,7 @@ def test_planted_problem_lockstep_equals_sequential(monkeypatch, drive, name):
     pts = read_poses(PROBLEMS / PLANTED[name]["file"]).points
     kw = dict(grashof=drive, mu_min=5.0, mu_max=175.0, n_starts=8)
     tasks = _tasks(monkeypatch, pts, None, **kw)
-    lock, seq = il.run_starts(tasks), [ip.run_start(t) for t in tasks]
+    lock, seq = il.run_starts(tasks), _one_after_another(tasks)
     _assert_runs_equal(lock, seq)
     # second phases with the order margins happened and the result was found
     assert any(r.order is not None for r in lock)
@@ -109,10 +118,10 @@ def test_a_stack_is_evaluated_row_by_row(monkeypatch):
 
 class _Counting:
     """Just what `_Stall` reads of a start: its trial count, its last values, whether its task
-    has the line-search stop."""
+    has the line-search stop (and the race: none)."""
     def __init__(self, line_search_stop=True):
-        self.n_trials, self._vkey, self._vval = 0, None, None
-        self.task = SimpleNamespace(line_search_stop=line_search_stop)
+        self.n_trials, self._vkey, self._vval, self.n_solves = 0, None, None, 0
+        self.task = SimpleNamespace(line_search_stop=line_search_stop, race=0)
 
 
 @pytest.mark.parametrize("trials, stops_after", [(ip.LINE_SEARCH_TRIALS, ip.LINE_SEARCH_FAILURES),

@@ -54,6 +54,7 @@ from .integrated_program import (FEASIBILITY_TOL, MU_MARGIN, Start, Task, _colli
                                  _objective, polish_task, program_values, run_start, second_solves)
 from ..synthesis.lockstep import VALUES
 from .integrated_lockstep import run_starts
+from .integrated_race import RACE_ITERATIONS, race_starts
 from ..model.reach import PoseError, pose_error  # noqa: F401  (fourbar.integrated.pose_error)
 from .integrated_result import DRIVES, IntegratedResult, loaded_pose_errors  # noqa: F401  (DRIVES: a name of this module)
 from .integrated_check import PATH_SAMPLES, _Checks, _degenerate, _verify  # noqa: F401
@@ -130,6 +131,10 @@ def _run_all(tasks, executor, progress, what, checks):
     tick = None if bar is None else (lambda: bar.update(1))
 
     def run(batch):
+        if bar is not None and bar.n + len(batch) > bar.total:      # more solves: the bar's end moves
+            n = bar.n                                                # (reset: the notebook widget's too)
+            bar.reset(total=n + len(batch))
+            bar.update(n)
         if executor is None:
             return run_starts(batch, on_done=tick)
         out = []
@@ -139,18 +144,15 @@ def _run_all(tasks, executor, progress, what, checks):
                 tick()
         return out
     try:
-        first = [replace(t, second_solve=False) for t in tasks]
-        runs, done = run_starts(first, on_done=tick, passes=checks.passes) if executor is None else (run(first), {})
+        first = [replace(t, second_solve=False, race=RACE_ITERATIONS) for t in tasks]
+        runs, done = run_starts(first, on_done=tick, passes=checks.passes) if executor is None else \
+            (race_starts(first, run), {})
         second = []
         for k, t in second_solves(tasks, runs, checks.passes):
             if k in done:                      # run beside the first solves (lock-step): the same solve
                 runs[k] = done[k]
             else:
                 second.append((k, t))
-        if bar is not None and second:     # (reset: the notebook widget's end moves too)
-            n = bar.n
-            bar.reset(total=bar.total + len(second))
-            bar.update(n)
         for (k, _), r in zip(second, run([t for _, t in second])):
             runs[k] = r
         return runs, sum(r.needs_second for r in runs)
@@ -278,6 +280,7 @@ def integrated_synthesis(points, load_case, grashof="crank-rocker", mu_min=40.0,
                   compensate=compensate, min_link=min_link / frame.size) for program in programs for x0 in starts]
     checks = _Checks()
     runs, skipped = _run_all(tasks, executor, progress, f"integrated synthesis ({', '.join(programs)})", checks)
+    raced = sum(r.raced_out for r in runs)
     feasible = sorted((k for k, r in enumerate(runs) if r.feasible),   # exact solutions tie: the more compact
                       key=lambda k: rank_key(runs[k].objective, runs[k].x, length))      # first (rank_key)
     objs = np.array([runs[k].objective for k in feasible]) * frame.size ** 4              # in the user's unit
@@ -304,6 +307,9 @@ def integrated_synthesis(points, load_case, grashof="crank-rocker", mu_min=40.0,
         msg += (f"; {skipped} start{'s' * (skipped > 1)} missed the order margins and {'were' if skipped > 1 else 'was'} "
                 "not solved again with the order margins: without them already no better than the best feasible design "
                 "that passes the FourBar check (counted as not feasible)")
+    if raced:
+        msg += (f"; {raced} start{'s' * (raced > 1)} stopped at SLSQP iteration {RACE_ITERATIONS} by the race (the "
+                "worse half of those still running then, of each program)")
     if feasible and rejected == len(feasible):
         msg += f"; all failed the FourBar check, the best with: {', '.join(check.failed)}"
     elif feasible and rejected:

@@ -14,6 +14,7 @@ from ..synthesis import lockstep
 from ..synthesis.lockstep import BOTH, DERIVATIVES, VALUES
 from .integrated_phases import SecondSolveBar
 from .integrated_program import GRASHOF_MARGINS, Start, program_values
+from .integrated_race import race_starts, verdicts
 
 __all__ = ["run_starts"]
 
@@ -73,19 +74,30 @@ def run_starts(tasks, on_done=None, passes=None):
     With ``passes`` (the independent check, for tasks with ``second_solve`` False): ``(runs,
     speculative)``, the second solves started beside the first ones
     (:class:`fourbar.studies.integrated_phases.SecondSolveBar`)."""
-    starts = [Start(t) for t in tasks]
     if not all(lockstep.driver_available(t.options) for t in tasks):
-        runs = []
-        for s in starts:
-            runs.append(s.solve())
-            if on_done is not None:
-                on_done()
+        def one_by_one(batch):
+            for t in batch:
+                yield Start(t).solve()
+                if on_done is not None:
+                    on_done()
+        runs = race_starts(tasks, one_by_one)       # the race as with an executor
         return runs if passes is None else (runs, {})
+    starts = [Start(t) for t in tasks]
     board = None if passes is None else SecondSolveBar(starts, passes)
     for s in starts:
-        s.lockstep, s.on_done, s.board = True, on_done, board
+        s.lockstep, s.on_done, s.board, s.may_pause = True, on_done, board, s.task.race > 0
+
+    def decide():        # the race (integrated_race): the verdicts certain so far, whatever the others do
+        unknown = {}
+        for s in starts:
+            if s.may_pause:                         # may still reach the race's iteration
+                unknown[s.task.grashof] = unknown.get(s.task.grashof, 0) + 1
+        held = [s for s in starts if s.race_state is not None]
+        for s, g in zip(held, verdicts([(s.task.grashof, s.race_state) for s in held], unknown)):
+            if s.race_open and g is not None:
+                s.raced_out, s.race_open = not g, False
     with warnings.catch_warnings(), np.errstate(all="ignore"):
         warnings.simplefilter("ignore", RuntimeWarning)
-        lockstep.run_steps(starts, _evaluate_rows(starts))
+        lockstep.run_steps(starts, _evaluate_rows(starts), decide)
     runs = [s.final() for s in starts]
     return runs if board is None else (runs, board.speculative)

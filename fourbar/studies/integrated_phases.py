@@ -70,13 +70,14 @@ def second_solves(tasks, runs, passes=None):
         keep = [k for k, r in enumerate(runs) if r.needs_second and rank(k) < bar]
     else:                         # no bar, or an exact problem: every second solve
         keep = [k for k, r in enumerate(runs) if r.needs_second]
-    return [(k, replace(tasks[k], x0=runs[k].x, signs=(runs[k].branch, runs[k].order), second_solve=True))
+    return [(k, replace(tasks[k], x0=runs[k].x, signs=(runs[k].branch, runs[k].order), second_solve=True, race=0))
             for k in keep]
 
 
 def polish_task(task, run):
     """The task of a last SLSQP run from ``run`` with ``ftol=0`` (SLSQP's ftol is absolute), its
     signs held, without the line-search stop (near an exact optimum with ftol 0, line searches run
-    out of trials as a matter of course: the run goes on to SLSQP's own stop or ``maxiter``)."""
+    out of trials as a matter of course: the run goes on to SLSQP's own stop or ``maxiter``); it is in
+    no race (:mod:`fourbar.studies.integrated_race`)."""
     return replace(task, x0=run.x, options={**task.options, **POLISH_OPTIONS},
-                   signs=(run.branch, run.order), line_search_stop=False)
+                   signs=(run.branch, run.order), line_search_stop=False, race=0)

@@ -35,14 +35,12 @@ one vectorized evaluation of the program (`program_values`, elementwise over a s
 design is a stack of one) per SLSQP step for all the running starts, the same answers as one start
 after another (tests/test_integrated_lockstep.py). A stuck start stops early
 (:mod:`fourbar.studies.integrated_stops`): after three iterations in a row whose line search ran
-out of trials, or when its violation has stalled at >= 1 for 100 iterations. On the paper's
-example (in the poses' own frame, where every search runs, the design coordinates as the
-variables, the second solves as :func:`fourbar.studies.integrated_phases.second_solves` keeps them)
-this cuts the lock-step rounds from 608 to 311 and the SLSQP iterations from 2,743 to 2,325, with
-the same best design (benchmarks/bench_integrated.py, tests/test_integrated_lockstep.py); so, when
-the rules were chosen, on every problem of benchmarks/problems with each drive type and 64
-starts, run with and without them. (Before those changes the rounds were 2,372 and 585, the
-iterations 3,993 and 3,042.)
+out of trials, or when its violation has stalled at >= 1 for 100 iterations; and the first solves
+race (:mod:`fourbar.studies.integrated_race`): at their 30th iteration the worse half of those
+still running stop. On the paper's example (in the poses' own frame, the design coordinates as the
+variables) the stall rules cut the lock-step rounds from 608 to 311 and the SLSQP iterations from
+2,743 to 2,325, the race then to 193 and 1,761, with the same best design
+(benchmarks/bench_integrated.py; every problem of benchmarks/problems, each drive type, 64 starts).
 
 Every start first runs its first solve (its task with ``second_solve`` False, all the starts
 together); then the second solves worth running
@@ -98,6 +96,8 @@ class Task:
     line_search_stop: bool = True            # `_Stall`'s line-search rule (off for the polish run)
     second_solve: bool = True                # False: a needed second solve is left to `second_solves`
     min_link: float = 0.0                    # the shortest link allowed (task units; 0: none)
+    race: int = 0                            # the first solve's race iteration (integrated_race; 0: none)
+    race_probe: bool = False                 # run one at a time: stop at the race's iteration
 
     def to_z(self, x):
         """Nondimensional variables of the design x (module notes); without a frame (``centre``
@@ -117,13 +117,17 @@ class Run:
     """Outcome of one start: design ``x``, objective 26, whether every margin holds, and the
     branch and order signs it was solved with (``order`` None: not constrained); ``needs_second``:
     its task left the second solve (with the order margins, in the direction ``order``) undone,
-    and ``x`` (not feasible) is the first solve's answer."""
+    and ``x`` (not feasible) is the first solve's answer; ``race``: (violation, objective) at the
+    race's iteration (:mod:`fourbar.studies.integrated_race`; None: ended before it), and
+    ``raced_out``: stopped there by the race."""
     x: np.ndarray
     objective: float
     feasible: bool
     branch: float
     order: float
     needs_second: bool = False
+    race: tuple = None
+    raced_out: bool = False
 
 
 @dataclass(frozen=True, eq=False)
@@ -304,6 +308,7 @@ class Start:
         self.lockstep, self.on_done, self._vkey, self._dkey, self._accepted = False, None, None, None, None
         self.pending = False                     # a second solve needed and left undone (`Run.needs_second`)
         self.board, self.first, self._final = None, None, None   # lock-step's `SecondSolveBar`; `final`
+        self.race_state, self.raced_out, self.may_pause, self.race_open = None, False, False, False  # integrated_race
         self._dxdz = None if task.centre is None else task.length * task.rotation       # x = c + L R z
 
     def margins(self, x, s_order=False, part=None):
@@ -358,8 +363,9 @@ class Start:
             z0 = np.clip(z0, [b[0] for b in t.bounds], [b[1] for b in t.bounds])
         try:
             if self.lockstep:               # warnings and errstate: set by run_starts around all the starts
+                stall = _Stall(self)
                 res = yield from lockstep.slsqp_steps(self._values, self._derivatives, z0, t.bounds, t.options,
-                                                      _Stall(self))
+                                                      stall, stall if stall.race else None)
             else:
                 con = {"type": "ineq", "fun": lambda z: _now(self._values(z))[1],
                        "jac": lambda z: _now(self._derivatives(z))[1]}
@@ -392,8 +398,10 @@ class Start:
         """The start's solves (the first; the second, with the order margins, if needed) as a
         generator (class notes); returns its `Run`, calling ``on_done()`` (if set) at the end."""
         self.x, self.ok = yield from self._slsqp(self.x0)
+        self.may_pause = False
         if (yield from self._needs_second()):
-            if self.task.second_solve:
+            if self.task.second_solve:               # (the race's state is the first solve's: its answer goes)
+                self.race_state, self.raced_out = None, False
                 self.x, self.ok = yield from self._slsqp(self.x)
             else:
                 self.ok, self.pending = False, True
@@ -401,6 +409,7 @@ class Start:
                 if self.board is not None and not self.board.skips(self.task, self.first):
                     # in lock-step, beside the other starts' first solves: `second_solves` decides later
                     # whether it counts (the same solve as its own task would run)
+                    self.race_state, self.raced_out = None, False
                     self.x, self.ok = yield from self._slsqp(self.x)
                     self.pending = False
                     self.board.speculative[self.board.index[id(self)]] = self.run()
@@ -418,14 +427,15 @@ class Start:
         return self._final
 
     def failed(self, text):                  # a start whose steps raised is not feasible
-        self.ok = False
+        self.ok, self.may_pause, self.race_open = False, False, False
 
     def run(self):
         """The start's `Run` (after its solves); objective 26 inf where it cannot be evaluated (a
         stopped start's design may lock up under the load: no NaN, no warning)."""
         with np.errstate(all="ignore"):
             f = float(_objective(self.x, self.task, 0))
-        return Run(self.x, f if np.isfinite(f) else float("inf"), self.ok, self.s_branch, self.s_order, self.pending)
+        return Run(self.x, f if np.isfinite(f) else float("inf"), self.ok, self.s_branch, self.s_order, self.pending,
+                   self.race_state, self.raced_out)
 
     def solve(self):
         """The start's `Run`, its solves one after another, evaluated directly (as in lock-step,

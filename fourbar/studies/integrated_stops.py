@@ -2,15 +2,15 @@
 
 `_Stall` is the SLSQP callback of every start (:mod:`fourbar.studies.integrated_program`): it
 stops a stuck start by either of two rules, each depending on that start's own iterates only, so
-lock-step and one start after another agree. `_quiet` is the warnings context of a start run
-directly, in this process or an executor's.
+lock-step and one start after another agree; and it holds a first solve at the race's iteration
+(:mod:`fourbar.studies.integrated_race`), where the verdict depends on the other starts. `_quiet`
+is the warnings context of a start run directly, in this process or an executor's.
 """
 import contextlib
 import threading
 import warnings
 
 import numpy as np
-
 
 __all__ = ["LINE_SEARCH_TRIALS", "LINE_SEARCH_FAILURES", "STALL_ITERATIONS", "STALL_VIOLATION"]
 
@@ -62,23 +62,43 @@ class _Stall:
 
     def __init__(self, start):
         self.start, self.best, self.since = start, np.inf, 0
-        self.trials_at, self.failures = start.n_trials, 0
+        self.trials_at, self.failures, self.iterations, self.here = start.n_trials, 0, 0, None
+        self.race = start.task.race if start.n_solves == 0 else 0     # a first solve races, if its task does
 
     def __call__(self, zk):
         s = self.start
+        self.iterations += 1
         trials, self.trials_at = s.n_trials - self.trials_at, s.n_trials
         self.failures = self.failures + 1 if trials >= LINE_SEARCH_TRIALS else 0
         if self.failures >= LINE_SEARCH_FAILURES and s.task.line_search_stop:
             raise StopIteration
-        if zk.tolist() != s._vkey:                   # the start's key of its last values (a list)
-            return                                   # not evaluated here (never so far): no verdict
-        worst = -float(np.min(s._vval[1]))
-        if worst < self.best * 0.99:
-            self.best, self.since = worst, 0
-            return
-        self.since += 1
-        if self.since >= STALL_ITERATIONS and self.best >= STALL_VIOLATION:
-            raise StopIteration
+        evaluated = zk.tolist() == s._vkey          # the start's key of its last values (a list)
+        if evaluated:
+            worst = -float(np.min(s._vval[1]))
+            if worst < self.best * 0.99:
+                self.best, self.since = worst, 0
+            else:
+                self.since += 1
+                if self.since >= STALL_ITERATIONS and self.best >= STALL_VIOLATION:
+                    raise StopIteration
+        if self.iterations == self.race:            # the race's iteration (integrated_race)
+            s.race_state = (max(0.0, worst), s._vval[0]) if evaluated else (np.inf, np.inf)
+            s.may_pause = False
+            if s.lockstep:                          # goes on; stops here after all if the verdict says so
+                s.race_open, self.here = True, (s._accepted, self.iterations)   # (as a stop here answers)
+            elif s.task.race_probe:
+                raise StopIteration                 # a probe stops here; `race_starts` decides
+
+    def dropped(self):
+        """(z, nit) of the race's iteration where the verdict stopped the start, else None
+        (:func:`fourbar.synthesis.lockstep.slsqp_steps`'s ``race``)."""
+        if self.here is None or not self.start.raced_out:
+            return None
+        self.start._accepted = self.here[0]         # the start's answer: as if stopped there
+        return self.here
+
+    def open(self):
+        return self.start.race_open
 
 
 @contextlib.contextmanager

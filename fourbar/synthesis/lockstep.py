@@ -25,11 +25,12 @@ import numpy as np
 _slsqp_core = None
 
 __all__ = ["run_steps", "slsqp_steps", "driver_available", "run_lockstep", "same", "VALUES", "DERIVATIVES", "BOTH",
-           "CHUNK"]
+           "PAUSE", "CHUNK"]
 
 #: What a solve asks for at a point: objective and constraint values, or their derivatives (or,
-#: BOTH, all four).
-VALUES, DERIVATIVES, BOTH = 0, 1, None
+#: BOTH, all four). PAUSE (no point): a verdict of the runner, go on (True) or stop (False), asked
+#: by a solve whose ``callback`` returned PAUSE (:func:`slsqp_steps`, :func:`run_steps`).
+VALUES, DERIVATIVES, BOTH, PAUSE = 0, 1, None, 2
 #: The SLSQP options :func:`slsqp_steps` knows (others: scipy's own loop, in threads); ``eps``, the
 #: finite-difference step, is not used with exact derivatives.
 SLSQP_OPTIONS = frozenset({"maxiter", "ftol", "eps"})
@@ -75,13 +76,20 @@ def same(a, b):
     return b is not None and a.tolist() == b.tolist()
 
 
-def slsqp_steps(values, derivatives, z0, bounds=None, options=None, callback=None):
+def slsqp_steps(values, derivatives, z0, bounds=None, options=None, callback=None, race=None):
     """``scipy.optimize.minimize(fun, z0, jac=..., method="SLSQP", bounds=bounds, constraints=[one
     "ineq" block with its jac], options=options, callback=callback)`` as a generator: the objective
     and the constraints at z come from ``f, c = yield from values(z)``, their gradient and Jacobian
     from ``g, J = yield from derivatives(z)`` (each caches its last point, as scipy's
     ScalarFunction and the callers' functions do). ``callback(z)`` at each new iterate may raise
-    StopIteration (status 99, as minimize). Returns scipy's OptimizeResult, field for field."""
+    StopIteration (status 99, as minimize). Returns scipy's OptimizeResult, field for field.
+
+    ``race`` (optional, a race among solves whose verdict comes later: the integrated synthesis's,
+    :mod:`fourbar.studies.integrated_race`): ``race.dropped()`` is None, or ``(z, nit)``: the
+    runner's verdict is to stop the solve at that earlier iterate, so it returns as if ``callback``
+    had raised StopIteration there (x z, nit, status 99); ``race.open()``: the solve has passed that
+    iterate and the verdict is still to come, so before it ends it yields ``(None, PAUSE)`` and
+    waits for it."""
     from scipy.optimize import OptimizeResult
     core = _core()
     opts = {"maxiter": 100, "ftol": 1.0e-6, **(options or {})}
@@ -130,6 +138,8 @@ def slsqp_steps(values, derivatives, z0, bounds=None, options=None, callback=Non
             ngev, fresh_g = ngev + (not fresh_g), True
             if m:
                 C[:m] = J
+        if race is not None and race.dropped() is not None:
+            break
         if state["iter"] > it_prev and callback is not None:
             try:
                 callback(np.copy(x))
@@ -139,6 +149,13 @@ def slsqp_steps(values, derivatives, z0, bounds=None, options=None, callback=Non
         if abs(mode) != 1:
             break
         it_prev = state["iter"]
+    if race is not None and race.open():
+        yield None, PAUSE                  # the end of the solve before the race's verdict: wait for it
+    if race is not None and race.dropped() is not None:
+        x, nit = race.dropped()
+        res = OptimizeResult(x=np.array(x), nit=nit, status=99, success=False, multipliers=mult[:m],
+                             message="`callback` raised `StopIteration`.")
+        return res
     res = OptimizeResult(x=x, fun=f, jac=g, nit=state["iter"], nfev=nfev, njev=ngev, status=mode,
                          message=_EXIT[mode], success=mode == 0, multipliers=mult[:m])
     if stopped:
@@ -146,25 +163,45 @@ def slsqp_steps(values, derivatives, z0, bounds=None, options=None, callback=Non
     return res
 
 
-def run_steps(solves, evaluate_rows):
+def run_steps(solves, evaluate_rows, decide=None):
     """Run the solves' ``steps()`` generators in lock-step (module notes); returns what each
     returns, in order (``solve.failed(text)`` for one that raised). ``evaluate_rows(X, which,
     parts)``: the rows of values at the stacked points X (M, 8) posted by the solves
-    ``solves[which[k]]`` for ``parts[k]`` (:data:`VALUES` or :data:`DERIVATIVES`)."""
+    ``solves[which[k]]`` for ``parts[k]`` (:data:`VALUES` or :data:`DERIVATIVES`).
+
+    A race among the solves (:func:`slsqp_steps`'s ``race``): while some solve has its ``race_open``
+    attribute set (it has passed the race's point, its verdict is to come), ``decide()`` is called
+    once per round to give the verdicts it can (clearing ``race_open``); a solve that posted
+    :data:`PAUSE` (its verdict awaited) goes on once it has its verdict."""
     gens = [s.steps() for s in solves]
-    results, pending = [None] * len(solves), {}
+    results, pending, paused = [None] * len(solves), {}, []
 
     def advance(i, row=None, exc=None):
         try:
-            pending[i] = gens[i].throw(exc) if exc is not None else gens[i].send(row)
+            asked = gens[i].throw(exc) if exc is not None else gens[i].send(row)
         except StopIteration as stop:
             results[i] = stop.value
         except Exception as err:                   # steps() guard scipy's errors; this is a last guard
             results[i] = solves[i].failed(f"{type(err).__name__}: {err}")
+        else:
+            if asked[1] == PAUSE:
+                paused.append(i)
+            else:
+                pending[i] = asked
 
     for i in range(len(gens)):
         advance(i)
-    while pending:
+    while pending or paused:
+        if decide is not None and any(getattr(s, "race_open", False) for s in solves):
+            decide()
+        go = [i for i in paused if not getattr(solves[i], "race_open", False)]
+        if paused and not go and not pending:          # nothing else can move (a last guard)
+            go = list(paused)
+        if go:
+            paused[:] = [i for i in paused if i not in go]
+            for i in go:
+                advance(i)
+            continue
         which = list(pending)
         asked = [pending.pop(i) for i in which]
         try:
