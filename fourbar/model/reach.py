@@ -160,12 +160,15 @@ def _refit(fb, br, theta, pts, load_case):
     central differences (step :data:`REFIT_STEP`), a step halved while it does not decrease the
     distance, until every step is below :data:`REFIT_TOL` (the distance is stationary there, so
     the error of the angle enters it squared); a pose whose neighbouring angles cannot assemble
-    keeps its angle."""
+    keeps its angle. The full step is tried with its two neighbouring angles, which the next
+    iteration's differences need if it is taken."""
     th, n, h = np.array(theta, float), len(theta), REFIT_STEP
     target = pts.reshape(n, -1)
-    cost = lambda t: np.sum((_deflected(fb, br, t, load_case, theta)[0].reshape(n, -1) - target) ** 2, -1)  # noqa: E731
+    around = lambda t: _deflected(fb, br, np.concatenate([t, t + h, t - h]), load_case, np.tile(theta, 3))  # noqa: E731
+    cost = lambda p: np.sum((p.reshape(len(p), -1)[:n] - target) ** 2, -1)                                 # noqa: E731
+    here = around(th)
     for _ in range(REFIT_ITERATIONS):
-        p, ok = _deflected(fb, br, np.concatenate([th, th + h, th - h]), load_case, np.tile(theta, 3))
+        p, ok = here
         r0, rp, rm = np.split(p.reshape(3 * n, -1), 3)
         J = (rp - rm) / (2 * h)
         with np.errstate(all="ignore"):
@@ -174,14 +177,20 @@ def _refit(fb, br, theta, pts, load_case):
         if np.max(np.abs(step)) < REFIT_TOL:
             break
         c0 = np.sum((r0 - target) ** 2, -1)
-        for _ in range(4):
-            worse = ~(cost(th + step) <= c0)
+        trial = around(th + step)
+        worse = ~(cost(trial[0]) <= c0)
+        if not worse.any():                  # the full step everywhere: its neighbours are at hand
+            th, here = th + step, trial
+            continue
+        for _ in range(3):                   # else the step halved where it did not decrease (4 trials in all)
+            step = np.where(worse, 0.5 * step, step)
+            worse = ~(cost(_deflected(fb, br, th + step, load_case, theta)[0]) <= c0)
             if not worse.any():
                 break
-            step = np.where(worse, 0.5 * step, step)
         th = th + np.where(worse, 0.0, step)
         if worse.all():                      # at the minimum to rounding
             break
+        here = around(th)
     return th
 
 
@@ -238,7 +247,13 @@ def pose_error(fourbar_or_pivots, points, load_case=None, branch=None, grid=GRID
         if ref.shape != (3, 2):
             raise ValueError(f"coupler_points must be p, q, r, shape (3, 2), got {ref.shape}")
     fb = as_fourbar(fourbar_or_pivots, ref[None], name="fourbar_or_pivots")
-    br = _own_branch(fb, branch)
+    return _measured(fb, pts, ref, _own_branch(fb, branch), grid, load_case, (elastic_angles,),
+                     None if coupler_points is None else ref)[0]
+
+
+def _measured(fb, pts, ref, br, grid, load_case, kinds, coupler_points):
+    """`pose_error` of the validated arguments, one `PoseError` for each of ``kinds`` (elastic
+    angles): one rigid fit serves them all."""
     fit = _reach(fb, pts, br, grid, ref)
     theta = fit.theta
     asm = fb.assemble(theta, branch=br, check=False)
@@ -247,26 +262,41 @@ def pose_error(fourbar_or_pivots, points, load_case=None, branch=None, grid=GRID
     with np.errstate(invalid="ignore"):
         dist = np.where(ok[:, None], _norm(reached - pts), np.inf)     # inf: documented "unreachable"
         rot = np.where(ok, _fit_rotation(pts, reached), np.nan)
-    out = dict(theta=theta, branch=br, points=reached, distance=dist, max_distance=dist.max(-1),
-               rotation_error=rot, reachable=ok, mechanism=design_vector(fb), prescribed=pts, load_case=load_case,
-               grid=grid, elastic_angles=elastic_angles, coupler_points=None if coupler_points is None else ref)
+    base = dict(theta=theta, branch=br, points=reached, distance=dist, max_distance=dist.max(-1),
+                rotation_error=rot, reachable=ok, mechanism=design_vector(fb), prescribed=pts, load_case=load_case,
+                grid=grid, coupler_points=coupler_points)
     if not ok.all():
-        out["note"] = (f"pose(s) {(np.flatnonzero(~ok) + 1).tolist()} cannot be reached on branch {br}: "
-                       "the crank does not turn far enough; their distances are inf")
-    if load_case is not None:
-        if not ok.all():
-            out["elastic_note"] = "a pose could not be reached on this branch"
-        else:
-            try:
-                with np.errstate(all="ignore"):
-                    th_e = theta if elastic_angles == "rigid" else _refit(fb, br, theta, pts, load_case)
-                    deflected = _deflected(fb, br, th_e, load_case, theta)[0]
-                edist = _norm(deflected - pts)
-                out.update(elastic_points=deflected, elastic_distance=edist, elastic_max_distance=edist.max(-1),
-                           elastic_rotation_error=_fit_rotation(pts, deflected), elastic_theta=th_e)
-            except ValueError as exc:
-                out["elastic_note"] = f"deflection model failed: {exc}"
-    return PoseError(**out)
+        base["note"] = (f"pose(s) {(np.flatnonzero(~ok) + 1).tolist()} cannot be reached on branch {br}: "
+                        "the crank does not turn far enough; their distances are inf")
+    found = []
+    for kind in kinds:
+        out = dict(base, elastic_angles=kind)
+        if load_case is not None:
+            if not ok.all():
+                out["elastic_note"] = "a pose could not be reached on this branch"
+            else:
+                try:
+                    with np.errstate(all="ignore"):
+                        th_e = theta if kind == "rigid" else _refit(fb, br, theta, pts, load_case)
+                        deflected = _deflected(fb, br, th_e, load_case, theta)[0]
+                    edist = _norm(deflected - pts)
+                    out.update(elastic_points=deflected, elastic_distance=edist, elastic_max_distance=edist.max(-1),
+                               elastic_rotation_error=_fit_rotation(pts, deflected), elastic_theta=th_e)
+                except ValueError as exc:
+                    out["elastic_note"] = f"deflection model failed: {exc}"
+        found.append(PoseError(**out))
+    return found
+
+
+def rigid_and_refit_pose_errors(fb, points, load_case, coupler_points=None):
+    """``(pose_error(fb, points, load_case), pose_error(fb, points, load_case, elastic_angles="refit",
+    coupler_points=coupler_points))`` of a FourBar ``fb`` (its first pose's own branch) from one
+    rigid fit; ``coupler_points`` as in `pose_error` (the rigid one's are then those too)."""
+    pts = validate_points(points, "points")
+    ref = pts[0] if coupler_points is None else np.asarray(coupler_points, float)
+    fb = as_fourbar(fb, ref[None], name="fb")
+    return tuple(_measured(fb, pts, ref, _own_branch(fb, None), GRID, load_case, ("rigid", "refit"),
+                           None if coupler_points is None else ref))
 
 
 @dataclass(frozen=True, eq=False)

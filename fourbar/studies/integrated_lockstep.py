@@ -87,13 +87,18 @@ def run_starts(tasks, on_done=None, passes=None):
     for s in starts:
         s.lockstep, s.on_done, s.board, s.may_pause = True, on_done, board, s.task.race > 0
 
+    seen = [None]
+
     def decide():        # the race (integrated_race): the verdicts certain so far, whatever the others do
         unknown = {}
         for s in starts:
             if s.may_pause:                         # may still reach the race's iteration
                 unknown[s.task.grashof] = unknown.get(s.task.grashof, 0) + 1
-        held = [s for s in starts if s.race_state is not None]
-        for s, g in zip(held, verdicts([(s.task.grashof, s.race_state) for s in held], unknown)):
+        held = [s for s in starts if s.race_entry is not None]       # every start that reached it
+        if seen[0] == (len(held), unknown):         # nothing new since the last round: no new verdict
+            return
+        seen[0] = (len(held), unknown)
+        for s, g in zip(held, verdicts([(s.task.grashof, s.race_entry) for s in held], unknown)):
             if s.race_open and g is not None:
                 s.raced_out, s.race_open = not g, False
     with warnings.catch_warnings(), np.errstate(all="ignore"):

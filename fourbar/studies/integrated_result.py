@@ -5,7 +5,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .._jsonable import jsonable
-from ..model.reach import PoseError, pose_error
+from ..model.reach import PoseError, pose_error, rigid_and_refit_pose_errors
 from ..synthesis.result import loaded_phrases, reach_verdict, reached_limits_phrase
 
 __all__ = ["DRIVES", "IntegratedResult", "loaded_pose_errors"]
@@ -116,7 +116,9 @@ def loaded_pose_errors(fb, x, points, load_case, compensate):
             fb = unloaded_mechanism(x, points, load_case)
         except ValueError:
             return None, None
-    cp = fb.coupler_points if compensate else None
-    refit = pose_error(fb, points, load_case, elastic_angles="refit", coupler_points=cp) if load_case is not None \
-        else None
-    return (refit if compensate else pose_error(fb, points, load_case)), refit
+    if load_case is None:
+        return pose_error(fb, points), None
+    if compensate:
+        refit = pose_error(fb, points, load_case, elastic_angles="refit", coupler_points=fb.coupler_points)
+        return refit, refit
+    return rigid_and_refit_pose_errors(fb, points, load_case)                  # one rigid fit for both

@@ -82,7 +82,7 @@ class _Stall:
                 if self.since >= STALL_ITERATIONS and self.best >= STALL_VIOLATION:
                     raise StopIteration
         if self.iterations == self.race:            # the race's iteration (integrated_race)
-            s.race_state = (max(0.0, worst), s._vval[0]) if evaluated else (np.inf, np.inf)
+            s.race_state = s.race_entry = (max(0.0, worst), s._vval[0]) if evaluated else (np.inf, np.inf)
             s.may_pause = False
             if s.lockstep:                          # goes on; stops here after all if the verdict says so
                 s.race_open, self.here = True, (s._accepted, self.iterations)   # (as a stop here answers)
