@@ -206,13 +206,26 @@ def _random_kinematic_design(rng):
             return X, d, e
 
 
-KINEMATIC_JACOBIANS = [   # (value, Jacobian, extra arguments after X given (d, e))
-    ("crank_rocker_margins", "crank_rocker_jacobian", lambda d, e: ()),
-    ("double_crank_margins", "double_crank_jacobian", lambda d, e: ()),
-    ("transmission_margins", "transmission_jacobian", lambda d, e: (np.radians(40.0), np.radians(140.0))),
+KINEMATIC_JACOBIANS = [   # (value, Jacobian, extra arguments after X given (d, e)); "L:": in the link lengths
+    ("link_lengths", "link_lengths_jacobian", lambda d, e: ()),
+    ("L:crank_rocker_margins", "crank_rocker_length_jacobian", lambda d, e: ()),
+    ("L:double_crank_margins", "double_crank_length_jacobian", lambda d, e: ()),
+    ("L:transmission_margins", "transmission_length_jacobian", lambda d, e: (np.radians(40.0), np.radians(140.0))),
+    ("L:link_margins", "link_margins_length_jacobian", lambda d, e: (0.3,)),
     ("branch_sine", "branch_sine_gradient", lambda d, e: d),
     ("order_step", "order_step_jacobian", lambda d, e: (*d, *e)),
 ]
+
+
+def _kinematic_pair(kc, value, jacobian):
+    """(value, Jacobian) in X of a generated pair; for a margin in the link lengths ("L:") both
+    composed with the generated lengths: the Jacobian by the chain rule, dm/dL dL/dX, as the
+    integrated synthesis composes them (fourbar.studies.integrated_program.selection_margins)."""
+    if not value.startswith("L:"):
+        return getattr(kc, value), getattr(kc, jacobian)
+    f, J = getattr(kc, value[2:]), getattr(kc, jacobian)
+    return (lambda *a: f(*kc.link_lengths(*a[:8]), *a[8:]),
+            lambda *a: J(*kc.link_lengths(*a[:8]), *a[8:]) @ kc.link_lengths_jacobian(*a[:8]))
 
 
 @pytest.mark.parametrize("value,jacobian,extra", KINEMATIC_JACOBIANS, ids=[v for v, _, _ in KINEMATIC_JACOBIANS])
@@ -229,7 +242,7 @@ def test_kinematic_constraint_jacobians_vs_fd(value, jacobian, extra):
     """
     from fourbar._generated import kinematic_constraints as kc
     h = 1e-5
-    f, J = getattr(kc, value), getattr(kc, jacobian)
+    f, J = _kinematic_pair(kc, value, jacobian)
     rng = np.random.default_rng(4040)
     for _ in range(25):
         X, d, e = _random_kinematic_design(rng)

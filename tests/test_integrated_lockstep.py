@@ -116,6 +116,26 @@ def test_a_stack_is_evaluated_row_by_row(monkeypatch):
                     np.testing.assert_array_equal(a[k], b)
 
 
+@pytest.mark.parametrize("grashof, min_link", [("crank-rocker", 0.0), ("double-crank", 0.05), ("rocker", 0.05)])
+def test_program_jacobian_against_central_differences(monkeypatch, grashof, min_link):
+    """The whole program's gradient and Jacobian (the Grashof, transmission and link margins by the
+    chain rule through the link lengths) against central differences of its values, step 1e-6 in
+    the poses' unit (size 1): a wrong factor errs by O(1), the differences by ~1e-8."""
+    ex = fourbar.examples.paper_example()
+    task = replace(_tasks(monkeypatch, ex.points, ex.load_case, n_starts=2, displacements="affine")[0],
+                   grashof=grashof, min_link=min_link)
+    x, h = task.x0, 1e-6
+    f, g, c, J = ip.program_values(x, task, 1.0, 1.0)
+    fd = np.stack([(np.concatenate([[a], b]) - np.concatenate([[a2], b2])) / (2 * h)
+                   for (a, b), (a2, b2) in ((ip.program_values(x + h * e, task, 1.0, 1.0, ip.VALUES),
+                                             ip.program_values(x - h * e, task, 1.0, 1.0, ip.VALUES)) for e in np.eye(8))],
+                   axis=-1)
+    exact = np.vstack([g[None], J])
+    scale = np.maximum(1.0, np.abs(exact).max(axis=1, keepdims=True))
+    np.testing.assert_allclose(exact / scale, fd / scale, rtol=0, atol=1e-6)
+    assert np.abs(J).max() > 1e-2
+
+
 class _Counting:
     """Just what `_Stall` reads of a start: its trial count, its last values, whether its task
     has the line-search stop (and the race: none)."""

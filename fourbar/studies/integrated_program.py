@@ -69,9 +69,9 @@ from .integrated_stops import (LINE_SEARCH_FAILURES, LINE_SEARCH_TRIALS, STALL_I
 FEASIBILITY_TOL = MARGIN_TOL
 #: The transmission-angle constraints hold this far (deg) inside [mu_min, mu_max].
 MU_MARGIN = 1e-6
-#: Grashof type -> generated (margins, Jacobian) of its six inequalities.
-GRASHOF_MARGINS = {"crank-rocker": (_gk.crank_rocker_margins, _gk.crank_rocker_jacobian),
-                   "double-crank": (_gk.double_crank_margins, _gk.double_crank_jacobian)}
+#: Grashof type -> generated (margins, Jacobian in the link lengths) of its six inequalities.
+GRASHOF_MARGINS = {"crank-rocker": (_gk.crank_rocker_margins, _gk.crank_rocker_length_jacobian),
+                   "double-crank": (_gk.double_crank_margins, _gk.double_crank_length_jacobian)}
 _LOCKED = -1e6
 @dataclass(frozen=True, eq=False)
 class Task:
@@ -190,22 +190,21 @@ def selection_margins(x, task, s_branch, s_order, part=None):
 
     def pair(value, jacobian):
         return (value() if val else None, jacobian() if der else None)
-    xs = tuple(X[..., i] for i in range(8))                  # per design
-    xp = tuple(X[..., i, None] for i in range(8))            # (..., 1) against the N poses
-    lead = X.shape[:-1]
-    sb = np.asarray(s_branch, float)[..., None]
+    xs, xp = tuple(X[..., i] for i in range(8)), tuple(X[..., i, None] for i in range(8))  # (..., 1): the poses
+    lead, sb, ds = X.shape[:-1], np.asarray(s_branch, float)[..., None], d_entries(task.D)
     lims = np.radians(task.mu[0] + MU_MARGIN), np.radians(task.mu[1] - MU_MARGIN)
-    ds = d_entries(task.D)
     out = dict(branch=pair(lambda: sb * _gk.branch_sine(*xp, *ds) - task.margin,
                            lambda: sb[..., None] * _gk.branch_sine_gradient(*xp, *ds)))
+    L, dL = _gk.link_lengths(*xs), _gk.link_lengths_jacobian(*xs) if der else None   # margins in the lengths:
+    L = tuple(L[..., k] for k in range(4))                                             # the chain rule
     if task.min_link > 0:                                  # a shortest buildable link
-        out["links"] = pair(lambda: _gk.link_margins(*xs, task.min_link),
-                            lambda: _gk.link_margins_jacobian(*xs, task.min_link))
+        out["links"] = pair(lambda: _gk.link_margins(*L, task.min_link),
+                            lambda: _gk.link_margins_length_jacobian(*L, task.min_link) @ dL)
     if task.grashof in GRASHOF_MARGINS:
         value, jac = GRASHOF_MARGINS[task.grashof]
-        out["grashof"] = pair(lambda: value(*xs) - task.margin, lambda: jac(*xs))
-        out["transmission"] = pair(lambda: _gk.transmission_margins(*xs, *lims),
-                                   lambda: _gk.transmission_jacobian(*xs, *lims))
+        out["grashof"] = pair(lambda: value(*L) - task.margin, lambda: jac(*L) @ dL)
+        out["transmission"] = pair(lambda: _gk.transmission_margins(*L, *lims),
+                                   lambda: _gk.transmission_length_jacobian(*L, *lims) @ dL)
     else:                                  # a rocking input: the transmission angle over the motion used
         out["grashof"] = None
         # between two poses mu is monotonic except where the crank is collinear with the ground
@@ -214,9 +213,10 @@ def selection_margins(x, task, s_branch, s_order, part=None):
         passed = _collinear_passed(X, task.D, s_order)
         out["transmission"] = pair(
             lambda: np.concatenate([_gk.pose_transmission_margins(*xp, *ds, *lims).reshape(lead + (-1,)),
-                                    np.where(passed, _gk.transmission_margins(*xs, *lims), 1.0)], -1),
+                                    np.where(passed, _gk.transmission_margins(*L, *lims), 1.0)], -1),
             lambda: np.concatenate([_gk.pose_transmission_jacobian(*xp, *ds, *lims).reshape(lead + (-1, 8)),
-                                    np.where(passed[..., None], _gk.transmission_jacobian(*xs, *lims), 0.0)], -2))
+                                    np.where(passed[..., None], _gk.transmission_length_jacobian(*L, *lims) @ dL,
+                                             0.0)], -2))
     if s_order is not None:
         so = np.asarray(s_order, float)[..., None]
         steps = d_entries(task.D[:-1]) + d_entries(task.D[1:])
@@ -330,8 +330,8 @@ class Start:
             part = BOTH
         elif part == VALUES:
             self.n_trials += 1
-        t = self.task
-        x = t.to_x(z)
+        t = self.task                        # (in lock-step the runner stacks z at once: no copy needed)
+        x = z if self.lockstep and t.centre is None else t.to_x(z)
         row = (yield x, part) if self.lockstep else program_values(x, t, self.s_branch, self.s_order, part)
         if len(row) == 4:                    # the runner may give all four (`_evaluate_rows`)
             part = BOTH

@@ -5,7 +5,10 @@ Links (EQUATIONS.md): crank ``r = |a1 - a0|``, coupler ``c = |b1 - a1|``, follow
 dimensionless and ``>= 0`` where the condition holds; written in the design vector
 ``X = (a0x, a0y, a1x, a1y, b0x, b0y, b1x, b1y)`` (the lengths replaced by the norms above) it is
 smooth wherever no link has zero length, so the generated code gives it with its exact Jacobian
-with respect to X (for the integrated synthesis, :mod:`fourbar.studies.integrated`).
+with respect to X (for the integrated synthesis, :mod:`fourbar.studies.integrated`): the margins
+in the link lengths with their Jacobian in the lengths, times that of the lengths in X
+(:func:`link_lengths_jacobian`; the Grashof, transmission and link margins), or directly in X
+(branch, order, the transmission angle at a pose).
 
 Grashof (section 7). With shortest link ``s``, longest ``l`` and the others ``p, q``, some link
 turns fully relative to the others iff ``s + l <= p + q``; which one is input or output decides
@@ -74,9 +77,17 @@ def link_lengths():
             ground: _norm(_B0 - _A0)}
 
 
-def in_design_vector(expr):
-    """An expression in the link lengths rewritten in X (the lengths replaced by norms)."""
-    return expr.xreplace(link_lengths())
+def link_lengths_jacobian():
+    """The 4 x 8 Jacobian of the link lengths (:data:`LENGTHS` order) with respect to X: a margin
+    ``m(L)`` in the lengths has ``dm/dX = dm/dL dL/dX`` (the integrated synthesis composes the two
+    generated factors, :func:`length_jacobian`, so the norms are taken once for all the margins)."""
+    ll = link_lengths()
+    return sp.Matrix([ll[L] for L in LENGTHS]).jacobian(sp.Matrix(X))
+
+
+def length_jacobian(output):
+    """Jacobian of a column of expressions in the link lengths with respect to :data:`LENGTHS`."""
+    return output.jacobian(sp.Matrix(LENGTHS))
 
 
 def grashof_margins(shortest):

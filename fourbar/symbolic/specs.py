@@ -124,15 +124,15 @@ def constraints_module():
 
 def kinematic_constraints_module():
     k = kinematics
-    to_x = k.in_design_vector
-    cr, dc = to_x(k.grashof_margins(0)), to_x(k.grashof_margins(3))
-    tr = to_x(k.transmission_margins())
+    cr, dc = k.grashof_margins(0), k.grashof_margins(3)
+    tr, links = k.transmission_margins(), k.link_margins()
     br, order = k.branch_sine(), k.order_step()
-    targs = X + (k.mu_min, k.mu_max)
+    targs = k.LENGTHS + (k.mu_min, k.mu_max)
     ptr, pargs = k.pose_transmission_margins(), X + DENTRIES + (k.mu_min, k.mu_max)
     return {"file": "kinematic_constraints.py", "source": "fourbar/symbolic/kinematics.py",
             "doc": "Selection conditions of section 7 as smooth margins (>= 0 where they hold): Grashof type,\n"
-                   "transmission angle, branch and order; in the link lengths, and in X with exact Jacobians.",
+                   "transmission angle, branch and order; in the link lengths (with their Jacobians in the lengths and\n"
+                   "the lengths' in X), and in X with exact Jacobians.",
             "functions": [
                 sp_fn("grashof_margins", k.LENGTHS, k.grashof_table(),
                       "Row k (crank, coupler, follower, ground): six margins / perimeter, all >= 0 iff link k is a\n"
@@ -140,24 +140,30 @@ def kinematic_constraints_module():
                       "(sum of the remaining two - L_k - L_o) for the same o. Shape (..., 4, 6)."),
                 sp_fn("transmission_cos", (k.coupler, k.follower, k.diagonal), k.transmission_cos(),
                       "cos mu = (c^2 + f^2 - d^2) / (2 c f), the transmission angle at b1 from d = |a1 - b0|."),
-                sp_fn("crank_rocker_margins", X, cr,
-                      "Crank-rocker Grashof margins (row 0 of grashof_margins) of the design X; shape (..., 6)."),
-                sp_fn("crank_rocker_jacobian", X, k.jacobian(cr),
-                      "Exact Jacobian of crank_rocker_margins with respect to X; shape (..., 6, 8)."),
-                sp_fn("double_crank_margins", X, dc,
-                      "Double-crank (drag link) Grashof margins (row 3 of grashof_margins) of X; shape (..., 6)."),
-                sp_fn("double_crank_jacobian", X, k.jacobian(dc),
-                      "Exact Jacobian of double_crank_margins with respect to X; shape (..., 6, 8)."),
-                sp_fn("link_margins", X + (k.min_link,), to_x(k.link_margins()),
-                      "(L_k - min_link) / perimeter for crank, coupler, follower, ground of the design X: all >= 0 iff\n"
-                      "no link is shorter than min_link. Shape (..., 4)."),
-                sp_fn("link_margins_jacobian", X + (k.min_link,), k.jacobian(to_x(k.link_margins())),
-                      "Exact Jacobian of link_margins with respect to X; shape (..., 4, 8)."),
+                sp_fn("link_lengths", X, sp.Matrix([k.link_lengths()[L] for L in k.LENGTHS]),
+                      "(crank, coupler, follower, ground) lengths of the design X; shape (..., 4)."),
+                sp_fn("link_lengths_jacobian", X, k.link_lengths_jacobian(),
+                      "Exact Jacobian of link_lengths with respect to X; shape (..., 4, 8)."),
+                sp_fn("crank_rocker_margins", k.LENGTHS, cr,
+                      "Crank-rocker Grashof margins (row 0 of grashof_margins) in the link lengths; shape (..., 6)."),
+                sp_fn("crank_rocker_length_jacobian", k.LENGTHS, k.length_jacobian(cr),
+                      "Exact Jacobian of crank_rocker_margins with respect to the link lengths; shape (..., 6, 4)."),
+                sp_fn("double_crank_margins", k.LENGTHS, dc,
+                      "Double-crank (drag link) Grashof margins (row 3 of grashof_margins) in the link lengths;\n"
+                      "shape (..., 6)."),
+                sp_fn("double_crank_length_jacobian", k.LENGTHS, k.length_jacobian(dc),
+                      "Exact Jacobian of double_crank_margins with respect to the link lengths; shape (..., 6, 4)."),
+                sp_fn("link_margins", k.LENGTHS + (k.min_link,), links,
+                      "(L_k - min_link) / perimeter for crank, coupler, follower, ground: all >= 0 iff no link is\n"
+                      "shorter than min_link. Shape (..., 4)."),
+                sp_fn("link_margins_length_jacobian", k.LENGTHS + (k.min_link,), k.length_jacobian(links),
+                      "Exact Jacobian of link_margins with respect to the link lengths; shape (..., 4, 4)."),
                 sp_fn("transmission_margins", targs, tr,
-                      "(cos(mu_min) - cos mu at d = |g - r|, cos mu at d = g + r - cos(mu_max)), limits in radians:\n"
-                      "both >= 0 iff mu_min <= mu <= mu_max over a full turn of the crank. Shape (..., 2)."),
-                sp_fn("transmission_jacobian", targs, k.jacobian(tr),
-                      "Exact Jacobian of transmission_margins with respect to X; shape (..., 2, 8)."),
+                      "(cos(mu_min) - cos mu at d = |g - r|, cos mu at d = g + r - cos(mu_max)) in the link lengths,\n"
+                      "limits in radians: both >= 0 iff mu_min <= mu <= mu_max over a full turn of the crank.\n"
+                      "Shape (..., 2)."),
+                sp_fn("transmission_length_jacobian", targs, k.length_jacobian(tr),
+                      "Exact Jacobian of transmission_margins with respect to the link lengths; shape (..., 2, 4)."),
                 sp_fn("pose_transmission_margins", pargs, ptr,
                       "(cos(mu_min) - cos mu_j, cos mu_j - cos(mu_max)), mu_j the transmission angle with the crank at D a1\n"
                       "(from d_j = |D a1 - b0| and pose 1's c, f; limits in radians): both >= 0 iff mu_min <= mu_j <= mu_max.\n"
