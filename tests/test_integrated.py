@@ -357,3 +357,29 @@ def test_a_design_over_a_limit_where_it_is_gives_way_to_the_next_that_holds_ever
     I = np.pi * lc.crank.diameter ** 4 / 64
     assert np.max(T) <= lc.tau_max * (1 + 1e-6)
     assert np.max(T * L ** 2 / (3 * lc.crank.E * I)) <= lc.delta_max * (1 + 1e-6)
+
+
+def test_a_margin_missed_on_the_given_poses_by_the_frames_rounding_is_solved_again(monkeypatch):
+    """A design feasible in the poses' own frame that misses a margin on the user's poses (there the
+    frame's rounding moves a design lying on a constraint; here a margin made to read -1e-6 the first
+    time the user's poses are judged) is solved again on the user's poses from it: the result holds,
+    and says so."""
+    from fourbar.studies import integrated as integrated_module
+    from fourbar.synthesis.lockstep import VALUES
+    real, seen = integrated_module.program_values, []
+
+    def first_short(x, task, s_branch, s_order, part=None):
+        out = real(x, task, s_branch, s_order, part)
+        if part == VALUES and task.centre is not None and not seen:        # the user's poses, first time
+            seen.append(True)
+            out = (out[0], out[1] - 1e-6)
+        return out
+    monkeypatch.setattr(integrated_module, "program_values", first_short)
+    ex = paper_example()
+    res = integrated_synthesis(ex.points, ex.load_case, n_starts=8, displacements="affine", progress=False)
+    assert seen and res.success and res.constraints_hold
+    assert "solved again on the given poses" in res.message
+    monkeypatch.setattr(integrated_module, "program_values", real)
+    plain = integrated_synthesis(ex.points, ex.load_case, n_starts=8, displacements="affine", progress=False)
+    assert "solved again on the given poses" not in plain.message
+    np.testing.assert_allclose(res.objective, plain.objective, rtol=1e-8)

@@ -57,7 +57,7 @@ from .integrated_lockstep import run_starts
 from .integrated_race import RACE_ITERATIONS, race_starts
 from ..model.reach import PoseError, pose_error  # noqa: F401  (fourbar.integrated.pose_error)
 from .integrated_result import DRIVES, IntegratedResult, loaded_pose_errors  # noqa: F401  (DRIVES: a name of this module)
-from .integrated_check import PATH_SAMPLES, _Checks, _degenerate, _verify  # noqa: F401
+from .integrated_check import PATH_SAMPLES, _Checks, _degenerate, _fallback, _verify  # noqa: F401
 from ..synthesis.result import infeasible_where_reached
 
 __all__ = ["PoseError", "IntegratedResult", "pose_error", "integrated_synthesis", "FEASIBILITY_TOL"]
@@ -197,11 +197,12 @@ def integrated_synthesis(points, load_case, grashof="crank-rocker", mu_min=40.0,
         their largest half-extent, along their principal axes (rotates and scales with the problem).
     executor : concurrent.futures.Executor-like, optional
         Its ``.map`` runs the starts (a ProcessPoolExecutor, or a ``dask.distributed``
-        ``Client.get_executor()``): one map for their first solves, one for the second solves
-        worth running (with the order margins, :func:`fourbar.studies.integrated_phases.second_solves`).
-        Default: all the starts in lock-step in this process (one vectorized evaluation of the
-        program per SLSQP step for all of them; the same answer as one start after another,
-        :func:`fourbar.studies.integrated_lockstep.run_starts`).
+        ``Client.get_executor()``): one map for their first solves as probes of the race
+        (:mod:`fourbar.studies.integrated_race`: at their 30th SLSQP iteration the worse half of
+        those still running stop), one for the winners again to their end, one for the second
+        solves worth running (with the order margins, :func:`fourbar.studies.integrated_phases.second_solves`).
+        Default: all the starts in lock-step in this process (one vectorized evaluation of the program per
+        SLSQP step for all of them; the same answer, :func:`fourbar.studies.integrated_lockstep.run_starts`).
     order : bool
         Also constrain the order of the poses along the input's motion and require no order defect.
     margin : float
@@ -329,6 +330,14 @@ def integrated_synthesis(points, load_case, grashof="crank-rocker", mu_min=40.0,
         check = _verify(prob, x, grashof)
         with np.errstate(all="ignore"):          # the margins on the user's own poses decide (not the frame's)
             ok = ok and bool(np.all(program_values(x, user, runs[k].branch, runs[k].order, VALUES)[1] >= -FEASIBILITY_TOL))
+        if runs[k].feasible and not ok and not check.failed:
+            # feasible in the poses' frame, a margin missed on the user's own poses (the frame's rounding
+            # moved a design that lies on a constraint): solved again there, from it, its signs held
+            again = run_start(replace(user, x0=x, race=0))
+            check_a = _verify(prob, again.x, grashof) if again.feasible else None
+            if check_a is not None and not check_a.failed:
+                x, ok, check = again.x, True, check_a
+                note += "; solved again on the given poses (a margin missed there by the rounding of their frame)"
         if ok and not check.failed and near_exact(opts["ftol"], runs[k].objective / length ** 4):
             # near-exact: polished on the user's own poses (the frame's rounding moved them by ~1e-10)
             polished = run_start(polish_task(user, replace(runs[k], x=x)))
@@ -360,20 +369,6 @@ def integrated_synthesis(points, load_case, grashof="crank-rocker", mu_min=40.0,
             if not alt.constraints_hold:        # failed otherwise on the user's own poses: no "next" to count
                 break
     return res
-
-
-def _fallback(runs, tasks):
-    """With no feasible start: the start with the smallest objective 26, or where no start's can be
-    evaluated (every design locks up under the load), the one with the smallest worst violation."""
-    objs = [r.objective if np.isfinite(r.objective) else np.inf for r in runs]
-    if np.isfinite(min(objs)):
-        return [int(np.argmin(objs))], "the smallest objective"
-    worst = []
-    for r, t in zip(runs, tasks):
-        with np.errstate(all="ignore"):
-            c = program_values(r.x, t, r.branch, r.order, VALUES)[1]
-        worst.append(-float(np.min(c)) if np.all(np.isfinite(c)) else np.inf)
-    return [int(np.argmin(worst))], "the smallest violation (no start's objective can be evaluated)"
 
 
 def _finish(prob, x, ok, n, n_feas, objs, msg, check, pose_tolerance, displacements):

@@ -10,7 +10,8 @@ import numpy as np
 from ..model.kinematics import FourBar, transmission_angle_from_diagonal
 from ..model.limits import MARGIN_TOL
 from ..synthesis.seeds import DEGENERATE_LINK, pose_frame
-from .integrated_program import Start, _collinear_passed
+from ..synthesis.lockstep import VALUES
+from .integrated_program import Start, _collinear_passed, program_values
 from .integrated_result import DRIVES
 
 __all__ = ["PATH_SAMPLES"]
@@ -117,3 +118,17 @@ class _Checks:
 
     def passes(self, task, run):
         return not self.of(task, run)[1].failed
+
+
+def _fallback(runs, tasks):
+    """With no feasible start: the start with the smallest objective 26, or where no start's can be
+    evaluated (every design locks up under the load), the one with the smallest worst violation."""
+    objs = [r.objective if np.isfinite(r.objective) else np.inf for r in runs]
+    if np.isfinite(min(objs)):
+        return [int(np.argmin(objs))], "the smallest objective"
+    worst = []
+    for r, t in zip(runs, tasks):
+        with np.errstate(all="ignore"):
+            c = program_values(r.x, t, r.branch, r.order, VALUES)[1]
+        worst.append(-float(np.min(c)) if np.all(np.isfinite(c)) else np.inf)
+    return [int(np.argmin(worst))], "the smallest violation (no start's objective can be evaluated)"
