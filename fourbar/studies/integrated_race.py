@@ -15,9 +15,11 @@ The verdict depends on the other starts, so the two ways of running them take it
 point with the same numbers:
 
 - in lock-step (:func:`fourbar.studies.integrated_lockstep.run_starts`) a start's callback
-  (:class:`fourbar.studies.integrated_stops._Stall`) pauses it there
-  (:data:`fourbar.synthesis.lockstep.PAUSE`); once no first solve can still reach it, the runner
-  asks `verdicts` and the winners go on, the SLSQP run itself continuing;
+  (:class:`fourbar.studies.integrated_stops._Stall`) notes its state and last accepted iterate
+  there, and it goes on; every round the runner asks `verdicts` for those certain already,
+  whatever the starts still on their way do (``unknown``); a start told to stop returns as if
+  stopped at that iterate, and one whose SLSQP run ends before its verdict waits for it
+  (:data:`fourbar.synthesis.lockstep.PAUSE`), so no start waits for the slowest to arrive;
 - one start at a time (an executor, or without the lock-step driver, `race_starts`): every start
   first runs as a probe (``Task.race_probe``), which stops at that iteration; the winners then run
   again from their starts, their first ``RACE_ITERATIONS`` iterations the very same, to the end.
@@ -28,12 +30,13 @@ When the rule was chosen (the design coordinates as the variables, the second so
 of their own) it was first run offline on the first solves' SLSQP iterates of those 21 cases: at 30
 iterations keeping a half, every case kept its best design and 33 % of the QP subproblems were
 saved; keeping a quarter lost the best on 3 cases, at 20 iterations keeping a half on 1 (the
-surgical problem, by 12 %), a second halving at 60 or 90 iterations on 1 or 2. Then, run: on all
-21 cases the same best objective (the exact ones exact), but where no start is feasible (the
-paper's example as a double-crank: no double-crank meets its limits) the start reported, the one
-of the smallest objective, went from 91.8 to 148 (neither a success); 32 % fewer QP subproblems
-(206,420 to 140,370), 12 % fewer lock-step rounds, 25 % less time in all (60 to 45 s). On the
-paper's example: 2,325 to 1,761 SLSQP iterations, 311 to 193 rounds (benchmarks/bench_integrated.py).
+surgical problem, by 12 %), a second halving at 60 or 90 iterations on 1 or 2. Then, run, with
+the chain-rule Grashof and transmission margins: on 19 of the 21 cases the same best objective (the
+exact ones exact); the surgical problem, whose 64 starts find its basin by chance, a better one (any
+type 0.2199 to 0.2167, crank-rocker 0.8207 to 0.2167); every success and every ``reached`` as
+before; 33 % fewer QP subproblems (206,420 to 137,870) and program evaluations (516,726 to 346,915
+rows), 15 % fewer lock-step rounds. On the paper's example: 2,325 to 1,751 SLSQP iterations, 311
+to 194 rounds (benchmarks/bench_integrated.py).
 """
 import math
 from dataclasses import replace
