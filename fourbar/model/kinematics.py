@@ -340,8 +340,15 @@ class FourBar:
         return T
 
     def _carry(self, a1, b1, pts):
-        """Images (..., k, 2) of first-pose points ``pts`` (k, 2) under the coupler motion."""
-        return np.einsum("...ij,kj->...ki", self._pose(a1, b1), _hom(pts))[..., :2]
+        """Images (..., k, 2) of first-pose points ``pts`` (k, 2) under the coupler motion: the rigid
+        motion of `_pose`, ``R(phi) (p - a1_first) + a1``, written out (the batched 3 x 3 products
+        took most of a crank-angle search)."""
+        e0, e = self._b1 - self._a1, b1 - a1
+        phi = np.arctan2(e[..., 1], e[..., 0]) - np.arctan2(e0[1], e0[0])
+        cs, sn = np.cos(phi)[..., None], np.sin(phi)[..., None]
+        p = np.asarray(pts, float) - self._a1                     # (k, 2)
+        return np.stack([cs * p[:, 0] - sn * p[:, 1] + a1[..., 0, None],
+                         sn * p[:, 0] + cs * p[:, 1] + a1[..., 1, None]], -1)
 
     def assemble(self, theta, branch=None, check=True):
         """Positions of a1, b1 and the coupler points at crank angle(s) ``theta`` (an `Assembly`).
