@@ -98,9 +98,11 @@ def run_starts(tasks, on_done=None, passes=None):
         if seen[0] == (len(held), unknown):         # nothing new since the last round: no new verdict
             return
         seen[0] = (len(held), unknown)
-        for s, g in zip(held, verdicts([(s.task.grashof, s.race_entry) for s in held], unknown)):
+        entries = [(s.task.grashof, s.race_entry) for s in held]
+        for s, g, now in zip(held, verdicts(entries, unknown), verdicts(entries)):
             if s.race_open and g is not None:
                 s.raced_out, s.race_open = not g, False
+            s.race_wait = not now                   # below the keep line so far: it waits (no work that may go)
     with warnings.catch_warnings(), np.errstate(all="ignore"):
         warnings.simplefilter("ignore", RuntimeWarning)
         lockstep.run_steps(starts, _evaluate_rows(starts), decide)

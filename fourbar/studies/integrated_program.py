@@ -309,7 +309,7 @@ class Start:
         self.pending = False                     # a second solve needed and left undone (`Run.needs_second`)
         self.board, self.first, self._final = None, None, None   # lock-step's `SecondSolveBar`; `final`
         self.race_state, self.raced_out, self.may_pause, self.race_open = None, False, False, False  # integrated_race
-        self.race_entry = None                   # the first solve's race_state (kept: the race ranks it)
+        self.race_entry, self.race_wait = None, False      # the first solve's race_state (kept: ranked); held back
         self._dxdz = None if task.centre is None else task.length * task.rotation       # x = c + L R z
 
     def margins(self, x, s_order=False, part=None):

@@ -16,10 +16,13 @@ point with the same numbers:
 
 - in lock-step (:func:`fourbar.studies.integrated_lockstep.run_starts`) a start's callback
   (:class:`fourbar.studies.integrated_stops._Stall`) notes its state and last accepted iterate
-  there, and it goes on; every round the runner asks `verdicts` for those certain already,
-  whatever the starts still on their way do (``unknown``); a start told to stop returns as if
-  stopped at that iterate, and one whose SLSQP run ends before its verdict waits for it
-  (:data:`fourbar.synthesis.lockstep.PAUSE`), so no start waits for the slowest to arrive;
+  there, and it goes on while it is among the better half of those arrived so far (else it waits,
+  :data:`fourbar.synthesis.lockstep.PAUSE`: work that would likely be thrown away); every round the
+  runner asks `verdicts` for those certain already, whatever the starts still on their way do
+  (``unknown``); a start told to stop returns as if stopped at that iterate, and one whose SLSQP
+  run ends before its verdict waits for it, so the winners need not wait for the slowest to arrive
+  (holding every start there until all had arrived cut the iterations as much, but the paper's
+  lock-step rounds only from 311 to 275, not to 194);
 - one start at a time (an executor, or without the lock-step driver, `race_starts`): every start
   first runs as a probe (``Task.race_probe``), which stops at that iteration; the winners then run
   again from their starts, their first ``RACE_ITERATIONS`` iterations the very same, to the end.

@@ -100,6 +100,9 @@ class _Stall:
     def open(self):
         return self.start.race_open
 
+    def waiting(self):
+        return self.start.race_open and self.start.race_wait
+
 
 @contextlib.contextmanager
 def _quiet():

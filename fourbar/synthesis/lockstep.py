@@ -89,7 +89,7 @@ def slsqp_steps(values, derivatives, z0, bounds=None, options=None, callback=Non
     runner's verdict is to stop the solve at that earlier iterate, so it returns as if ``callback``
     had raised StopIteration there (x z, nit, status 99); ``race.open()``: the solve has passed that
     iterate and the verdict is still to come, so before it ends it yields ``(None, PAUSE)`` and
-    waits for it."""
+    waits for it; ``race.waiting()``: meanwhile it is held back (yields PAUSE) between steps."""
     from scipy.optimize import OptimizeResult
     core = _core()
     opts = {"maxiter": 100, "ftol": 1.0e-6, **(options or {})}
@@ -138,6 +138,8 @@ def slsqp_steps(values, derivatives, z0, bounds=None, options=None, callback=Non
             ngev, fresh_g = ngev + (not fresh_g), True
             if m:
                 C[:m] = J
+        while race is not None and race.waiting():
+            yield None, PAUSE                  # held back by the race until its verdict (or until it may go on)
         if race is not None and race.dropped() is not None:
             break
         if state["iter"] > it_prev and callback is not None:
@@ -149,7 +151,7 @@ def slsqp_steps(values, derivatives, z0, bounds=None, options=None, callback=Non
         if abs(mode) != 1:
             break
         it_prev = state["iter"]
-    if race is not None and race.open():
+    while race is not None and race.open():
         yield None, PAUSE                  # the end of the solve before the race's verdict: wait for it
     if race is not None and race.dropped() is not None:
         x, nit = race.dropped()
@@ -172,7 +174,7 @@ def run_steps(solves, evaluate_rows, decide=None):
     A race among the solves (:func:`slsqp_steps`'s ``race``): while some solve has its ``race_open``
     attribute set (it has passed the race's point, its verdict is to come), ``decide()`` is called
     once per round to give the verdicts it can (clearing ``race_open``); a solve that posted
-    :data:`PAUSE` (its verdict awaited) goes on once it has its verdict."""
+    :data:`PAUSE` is resumed every round and posts it again while it must still wait."""
     gens = [s.steps() for s in solves]
     results, pending, paused = [None] * len(solves), {}, []
 
@@ -194,14 +196,19 @@ def run_steps(solves, evaluate_rows, decide=None):
     while pending or paused:
         if decide is not None and any(getattr(s, "race_open", False) for s in solves):
             decide()
-        go = [i for i in paused if not getattr(solves[i], "race_open", False)]
-        if paused and not go and not pending:          # nothing else can move (a last guard)
-            go = list(paused)
-        if go:
-            paused[:] = [i for i in paused if i not in go]
-            for i in go:
+        if paused:                                     # each goes on, or posts PAUSE again if it must wait
+            waiting, paused[:] = list(paused), []
+            for i in waiting:
                 advance(i)
-            continue
+            if not pending:
+                if paused and decide is not None:
+                    decide()
+                    waiting, paused[:] = list(paused), []
+                    for i in waiting:
+                        advance(i)
+                    if paused and not pending:
+                        raise RuntimeError("lock-step: every solve waits for a verdict that cannot come")
+                continue
         which = list(pending)
         asked = [pending.pop(i) for i in which]
         try:
