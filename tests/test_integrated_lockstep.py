@@ -141,7 +141,7 @@ class _Counting:
     has the line-search stop (and the race: none)."""
     def __init__(self, line_search_stop=True):
         self.n_trials, self._vkey, self._vval, self.n_solves = 0, None, None, 0
-        self.task = SimpleNamespace(line_search_stop=line_search_stop, race=0)
+        self.task = SimpleNamespace(line_search_stop=line_search_stop, race=0, second_solve=False)
 
 
 @pytest.mark.parametrize("trials, stops_after", [(ip.LINE_SEARCH_TRIALS, ip.LINE_SEARCH_FAILURES),
@@ -308,3 +308,36 @@ def test_options_the_lockstep_driver_does_not_know_run_scipys_own_loop_to_the_sa
     own = fourbar.integrated_synthesis(ex.points, ex.load_case, options={"disp": False}, **kw)
     _assert_results_equal(own, fourbar.integrated_synthesis(ex.points, ex.load_case, **kw))
     assert "not solved again with the order margins" in own.message
+
+
+@pytest.mark.parametrize("at", [31, 34])
+def test_a_start_that_fails_after_the_race_takes_its_verdict_as_a_probe_would(monkeypatch, at):
+    """A start whose SLSQP run raises after it passed the race's iteration (here: every first solve
+    at iteration `at`, injected): in lock-step it takes the race's verdict as its probe, which stops
+    at the race's iteration, does; the same runs as one at a time (a reviewer's case: 32 starts,
+    seed 2, where the two had parted)."""
+    ex = fourbar.examples.paper_example()
+    tasks = _tasks(monkeypatch, ex.points, ex.load_case, n_starts=32, seed=2, displacements="affine")
+    real = stops._Stall.__call__
+
+    def failing(self, zk):
+        real(self, zk)
+        if self.race and self.iterations == at:
+            raise ValueError("injected")
+    monkeypatch.setattr(stops._Stall, "__call__", failing)
+    lock, seq = il.run_starts(tasks), _one_after_another(tasks)
+    _assert_runs_equal(lock, seq)
+    assert any(r.raced_out for r in lock) and any(r.race is not None and not r.raced_out for r in lock)
+
+
+def test_a_task_that_runs_its_second_solve_itself_is_in_no_race(monkeypatch):
+    """Tasks with ``second_solve`` True (and a race iteration) are not raced, in lock-step as one at
+    a time: the same runs, none stopped by the race (a reviewer's case, where a probe's second
+    solve had taken it out of the race's ranking)."""
+    ex = fourbar.examples.paper_example()
+    tasks = [replace(t, second_solve=True) for t in
+             _tasks(monkeypatch, ex.points, ex.load_case, n_starts=32, seed=0, displacements="affine")]
+    assert all(t.race for t in tasks)
+    lock, seq = il.run_starts(tasks), _one_after_another(tasks)
+    _assert_runs_equal(lock, seq)
+    assert not any(r.raced_out for r in lock)

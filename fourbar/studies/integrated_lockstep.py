@@ -3,7 +3,9 @@ without an executor): every start (:class:`fourbar.studies.integrated_program.St
 generator of SLSQP steps (:func:`fourbar.synthesis.lockstep.slsqp_steps`, scipy's SLSQP loop) that
 posts the points where it needs the program; :func:`fourbar.synthesis.lockstep.run_steps` evaluates
 the points of all the running starts at once (`program_values`, elementwise over the stack, so every
-start gets the numbers it would get alone: the same answers as ``map(run_start, tasks)``,
+start gets the numbers it would get alone: the same answers as one start at a time,
+``race_starts(tasks, lambda b: map(run_start, b))`` with the race of the first solves
+(:mod:`fourbar.studies.integrated_race`), ``map(run_start, tasks)`` without it;
 tests/test_integrated_lockstep.py), no threads.
 """
 import warnings
@@ -14,7 +16,7 @@ from ..synthesis import lockstep
 from ..synthesis.lockstep import BOTH, DERIVATIVES, VALUES
 from .integrated_phases import SecondSolveBar
 from .integrated_program import GRASHOF_MARGINS, Start, program_values
-from .integrated_race import race_starts, verdicts
+from .integrated_race import race_starts, races, verdicts
 
 __all__ = ["run_starts"]
 
@@ -65,7 +67,7 @@ def _evaluate_rows(starts):
 
 
 def run_starts(tasks, on_done=None, passes=None):
-    """Every `Task` -> its `Run`, equal to ``map(run_start, tasks)``: all the starts run in
+    """Every `Task` -> its `Run`, equal to one start at a time (module notes): all the starts run in
     lock-step (:func:`fourbar.synthesis.lockstep.run_steps`, no threads), one vectorized
     evaluation of the program per SLSQP step for all the running starts (`_evaluate_rows` groups
     the starts with and without order margins, and by the part asked for); the evaluation of a
@@ -75,17 +77,14 @@ def run_starts(tasks, on_done=None, passes=None):
     speculative)``, the second solves started beside the first ones
     (:class:`fourbar.studies.integrated_phases.SecondSolveBar`)."""
     if not all(lockstep.driver_available(t.options) for t in tasks):
-        def one_by_one(batch):
-            for t in batch:
-                yield Start(t).solve()
-                if on_done is not None:
-                    on_done()
-        runs = race_starts(tasks, one_by_one)       # the race as with an executor
+        runs = race_starts(tasks, lambda batch: [Start(t).solve() for t in batch])   # the race as with an executor
+        for _ in runs if on_done is not None else ():
+            on_done()
         return runs if passes is None else (runs, {})
     starts = [Start(t) for t in tasks]
     board = None if passes is None else SecondSolveBar(starts, passes)
     for s in starts:
-        s.lockstep, s.on_done, s.board, s.may_pause = True, on_done, board, s.task.race > 0
+        s.lockstep, s.on_done, s.board, s.may_pause = True, on_done, board, races(s.task) > 0
 
     seen = [None]
 

@@ -39,7 +39,7 @@ out of trials, or when its violation has stalled at >= 1 for 100 iterations; and
 race (:mod:`fourbar.studies.integrated_race`): at their 30th iteration the worse half of those
 still running stop. On the paper's example (in the poses' own frame, the design coordinates as the
 variables) the stall rules cut the lock-step rounds from 608 to 311 and the SLSQP iterations from
-2,743 to 2,325, the race then to 193 and 1,761, with the same best design
+2,743 to 2,325, the race then to 195 and 1,751, with the same best design
 (benchmarks/bench_integrated.py; every problem of benchmarks/problems, each drive type, 64 starts).
 
 Every start first runs its first solve (its task with ``second_solve`` False, all the starts
@@ -63,7 +63,7 @@ import fourbar.synthesis.compensation_kernels as compensation_kernels
 from ..synthesis.lockstep import BOTH, DERIVATIVES, VALUES
 from .integrated_phases import SecondSolveBar, polish_task, second_solves  # noqa: F401  (names of this module too)
 from .integrated_stops import (LINE_SEARCH_FAILURES, LINE_SEARCH_TRIALS, STALL_ITERATIONS,  # noqa: F401
-                               STALL_VIOLATION, _quiet, _Stall)
+                               STALL_VIOLATION, _now, _quiet, _Stall)
 
 #: A start is feasible when every margin is >= -FEASIBILITY_TOL.
 FEASIBILITY_TOL = MARGIN_TOL
@@ -274,15 +274,6 @@ def _finite(a):
     return a if np.isfinite(a).all() else np.nan_to_num(a)
 
 
-def _now(steps):
-    """The value of a generator of `Start`'s that evaluates directly (never yields)."""
-    try:
-        next(steps)
-    except StopIteration as done:
-        return done.value
-    raise RuntimeError("a direct evaluation asked the lock-step runner")       # pragma: no cover
-
-
 class Start:
     """One start (module notes). With ``task.order``, the first solve leaves the order out; if its
     answer meets the order margins in neither turning direction, a second solve from it adds them
@@ -362,6 +353,7 @@ class Start:
         z0 = t.to_z(x0)
         if t.bounds is not None:
             z0 = np.clip(z0, [b[0] for b in t.bounds], [b[1] for b in t.bounds])
+        stall = None
         try:
             if self.lockstep:               # warnings and errstate: set by run_starts around all the starts
                 stall = _Stall(self)
@@ -375,11 +367,14 @@ class Start:
                     res = minimize(lambda z: _now(self._values(z))[0], z0, jac=lambda z: _now(self._derivatives(z))[0],
                                    method="SLSQP", bounds=t.bounds, constraints=[con], options=t.options,
                                    callback=_Stall(self))
-        except (ValueError, ArithmeticError, np.linalg.LinAlgError):  # a failed start is not feasible
-            return x0, False
+        except (ValueError, ArithmeticError, np.linalg.LinAlgError):  # a failed start is not feasible,
+            held = None if stall is None else (yield from stall.after_error())  # unless the race stopped it
+            if held is None:                                                     # before (`_Stall.after_error`)
+                return x0, False
+            res = {"status": 99, "nit": held[1], "x": held[0]}
         # stopped by `_Stall` (status 99): scipy returns the first trial point of the next step,
         # untried; the last point SLSQP accepted is the start's answer
-        z = self._accepted if res.status == 99 and self._accepted is not None else res.x
+        z = self._accepted if res["status"] == 99 and self._accepted is not None else res["x"]
         self.nit, self.n_solves = self.nit + int(res.get("nit", 0)), self.n_solves + 1
         ok = bool(np.all(np.isfinite(z)) and np.all((yield from self._values(z))[1] >= -FEASIBILITY_TOL))
         return t.to_x(z), ok

@@ -22,7 +22,7 @@ point with the same numbers:
   (``unknown``); a start told to stop returns as if stopped at that iterate, and one whose SLSQP
   run ends before its verdict waits for it, so the winners need not wait for the slowest to arrive
   (holding every start there until all had arrived cut the iterations as much, but the paper's
-  lock-step rounds only from 311 to 275, not to 194);
+  lock-step rounds only from 311 to 275, not to 195);
 - one start at a time (an executor, or without the lock-step driver, `race_starts`): every start
   first runs as a probe (``Task.race_probe``), which stops at that iteration; the winners then run
   again from their starts, their first ``RACE_ITERATIONS`` iterations the very same, to the end.
@@ -37,14 +37,14 @@ surgical problem, by 12 %), a second halving at 60 or 90 iterations on 1 or 2. T
 the chain-rule Grashof and transmission margins: on 19 of the 21 cases the same best objective (the
 exact ones exact); the surgical problem, whose 64 starts find its basin by chance, a better one (any
 type 0.2199 to 0.2167, crank-rocker 0.8207 to 0.2167); every success and every ``reached`` as
-before; 33 % fewer QP subproblems (206,420 to 137,870) and program evaluations (516,726 to 346,915
-rows), 15 % fewer lock-step rounds. On the paper's example: 2,325 to 1,751 SLSQP iterations, 311
-to 194 rounds (benchmarks/bench_integrated.py).
+before; 35 % fewer QP subproblems (206,420 to 135,064) and program evaluations (516,726 to 340,761
+rows), 14 % fewer lock-step rounds. On the paper's example: 2,325 to 1,751 SLSQP iterations, 311
+to 195 rounds (benchmarks/bench_integrated.py).
 """
 import math
 from dataclasses import replace
 
-__all__ = ["RACE_ITERATIONS", "RACE_KEEP", "RACE_VIOLATION", "race_key", "verdicts", "race_starts"]
+__all__ = ["RACE_ITERATIONS", "RACE_KEEP", "RACE_VIOLATION", "races", "race_key", "verdicts", "race_starts"]
 
 #: The iteration of a first solve at which the race holds it (0: no race).
 RACE_ITERATIONS = 30
@@ -53,6 +53,12 @@ RACE_KEEP = 0.5
 #: Violations (``-min margin``) up to this count as feasible in the race: such starts are ranked by
 #: objective 26, before every start further out, which are ranked by violation.
 RACE_VIOLATION = 1e-3
+
+
+def races(task):
+    """The race's iteration for a task's first solve, 0 for none: a task that runs its second solve
+    itself (``second_solve``) is in no race (the probes and the lock-step would part ways there)."""
+    return 0 if task.second_solve else task.race
 
 
 def race_key(state):
@@ -88,9 +94,9 @@ def race_starts(tasks, run):
     """The `Run` of every task, with the race, the starts run one at a time: ``run(tasks)`` maps
     tasks to their runs (an executor's ``map``, or one after another); the probes first, then the
     winners again from their starts (module notes). Tasks without a race (``race`` 0) run once."""
-    if not any(t.race for t in tasks):
+    if not any(races(t) for t in tasks):
         return list(run(tasks))
-    runs = list(run([replace(t, race_probe=True) if t.race else t for t in tasks]))
+    runs = list(run([replace(t, race_probe=True) if races(t) else t for t in tasks]))
     held = [k for k, r in enumerate(runs) if r.race is not None]
     go = verdicts([(tasks[k].grashof, runs[k].race) for k in held])
     again = [k for k, g in zip(held, go) if g]

@@ -12,6 +12,9 @@ import warnings
 
 import numpy as np
 
+from ..synthesis.lockstep import PAUSE
+from .integrated_race import races
+
 __all__ = ["LINE_SEARCH_TRIALS", "LINE_SEARCH_FAILURES", "STALL_ITERATIONS", "STALL_VIOLATION"]
 
 #: Early stop of a hopeless start: SLSQP stops when the worst violation (-min margin) has stayed at
@@ -63,7 +66,7 @@ class _Stall:
     def __init__(self, start):
         self.start, self.best, self.since = start, np.inf, 0
         self.trials_at, self.failures, self.iterations, self.here = start.n_trials, 0, 0, None
-        self.race = start.task.race if start.n_solves == 0 else 0     # a first solve races, if its task does
+        self.race = races(start.task) if start.n_solves == 0 else 0   # a first solve races, if its task does
 
     def __call__(self, zk):
         s = self.start
@@ -102,6 +105,25 @@ class _Stall:
 
     def waiting(self):
         return self.start.race_open and self.start.race_wait
+
+    def after_error(self):
+        """A lock-step start whose SLSQP run raised after it passed the race's iteration: as a probe
+        (which stops there) would, it takes its verdict: (z, nit) of that iterate if the verdict
+        stops it, else None (it failed, as when run to its end). A generator (it may wait)."""
+        if not (self.start.lockstep and self.here is not None):
+            return None
+        while self.start.race_open:
+            yield None, PAUSE
+        return self.dropped()
+
+
+def _now(steps):
+    """The value of a generator of `Start`'s that evaluates directly (never yields)."""
+    try:
+        next(steps)
+    except StopIteration as done:
+        return done.value
+    raise RuntimeError("a direct evaluation asked the lock-step runner")       # pragma: no cover
 
 
 @contextlib.contextmanager

@@ -82,7 +82,8 @@ def slsqp_steps(values, derivatives, z0, bounds=None, options=None, callback=Non
     and the constraints at z come from ``f, c = yield from values(z)``, their gradient and Jacobian
     from ``g, J = yield from derivatives(z)`` (each caches its last point, as scipy's
     ScalarFunction and the callers' functions do). ``callback(z)`` at each new iterate may raise
-    StopIteration (status 99, as minimize). Returns scipy's OptimizeResult, field for field.
+    StopIteration (status 99, as minimize). Returns scipy's OptimizeResult, field for field (a solve
+    the race stopped: ``x``, ``nit``, ``status``, ``message``, ``success`` only).
 
     ``race`` (optional, a race among solves whose verdict comes later: the integrated synthesis's,
     :mod:`fourbar.studies.integrated_race`): ``race.dropped()`` is None, or ``(z, nit)``: the
