@@ -2,8 +2,9 @@
 
 `_Stall` is the SLSQP callback of every start (:mod:`fourbar.studies.integrated_program`): it
 stops a stuck start by either of two rules, each depending on that start's own iterates only, so
-lock-step and one start after another agree; and it holds a first solve at the race's iteration
-(:mod:`fourbar.studies.integrated_race`), where the verdict depends on the other starts. `_quiet`
+lock-step and one start after another agree; and it notes a first solve's state at the race's
+iteration (:mod:`fourbar.studies.integrated_race`), where the verdict depends on the other starts
+(in lock-step it also answers the runner's questions of that verdict). `_quiet`
 is the warnings context of a start run directly, in this process or an executor's.
 """
 import contextlib

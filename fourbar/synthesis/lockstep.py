@@ -28,8 +28,8 @@ __all__ = ["run_steps", "slsqp_steps", "driver_available", "run_lockstep", "same
            "PAUSE", "CHUNK"]
 
 #: What a solve asks for at a point: objective and constraint values, or their derivatives (or,
-#: BOTH, all four). PAUSE (no point): a verdict of the runner, go on (True) or stop (False), asked
-#: by a solve whose ``callback`` returned PAUSE (:func:`slsqp_steps`, :func:`run_steps`).
+#: BOTH, all four). PAUSE (no point): the solve waits (for a race's verdict, :func:`slsqp_steps`);
+#: the runner resumes it every round (:func:`run_steps`).
 VALUES, DERIVATIVES, BOTH, PAUSE = 0, 1, None, 2
 #: The SLSQP options :func:`slsqp_steps` knows (others: scipy's own loop, in threads); ``eps``, the
 #: finite-difference step, is not used with exact derivatives.
@@ -88,7 +88,7 @@ def slsqp_steps(values, derivatives, z0, bounds=None, options=None, callback=Non
     ``race`` (optional, a race among solves whose verdict comes later: the integrated synthesis's,
     :mod:`fourbar.studies.integrated_race`): ``race.dropped()`` is None, or ``(z, nit)``: the
     runner's verdict is to stop the solve at that earlier iterate, so it returns as if ``callback``
-    had raised StopIteration there (x z, nit, status 99); ``race.open()``: the solve has passed that
+    had raised StopIteration there (x = z, nit, status 99); ``race.open()``: the solve has passed that
     iterate and the verdict is still to come, so before it ends it yields ``(None, PAUSE)`` and
     waits for it; ``race.waiting()``: meanwhile it is held back (yields PAUSE) between steps."""
     from scipy.optimize import OptimizeResult
