@@ -384,8 +384,10 @@ class Start:
         answer violates the order margins, so that a second solve is needed (a generator)."""
         if not (self.ok and self.task.order and self.s_order is None):
             return False
-        worst = {s: np.concatenate([m.order_step[0], m.order_total[0]]).min()
-                 for s, m in ((s, self.margins(self.x, s, VALUES)) for s in (1.0, -1.0))}
+        m = selection_margins(np.stack([self.x, self.x]), self.task, np.full(2, self.s_branch), np.array([1.0, -1.0]),
+                              VALUES)                      # both directions in one stack (row by row: as alone)
+        both = np.concatenate([m.order_step[0], m.order_total[0]], -1).min(-1)
+        worst = {1.0: both[0], -1.0: both[1]}
         self.s_order = max(worst, key=worst.get)
         self._vkey = self._dkey = None     # with the order sign, a rocking input's margins grow too
         return bool(np.min((yield from self._values(self.task.to_z(self.x)))[1]) < -FEASIBILITY_TOL)

@@ -105,12 +105,19 @@ class _PoseSet:
         C, e = self.linear_in_a1(x[:2])
         return C @ x[2:] - e
 
-    def jacobian(self, x):
+    def jacobian(self, x, C=None):
+        """Jacobian of `residual` at x; ``C``: `linear_in_a1`'s C at x[:2], if at hand."""
         a0, a1 = x[:2], x[2:]
-        C, _ = self.linear_in_a1(a0)
+        if C is None:
+            C, _ = self.linear_in_a1(a0)
         d_a0 = ((1 - self.cos)[:, None] * a1 + self.sin[:, None] * np.array([a1[1], -a1[0]])
                 - self.tj)
         return np.hstack([d_a0, C])
+
+    def newton_system(self, x):
+        """(`jacobian`, `residual`) at x from one `linear_in_a1` (the very same numbers)."""
+        C, e = self.linear_in_a1(x[:2])
+        return self.jacobian(x, C), C @ x[2:] - e
 
     def solve_a1(self, a0, near):
         """Least-squares ``a1`` for normalised ``a0`` (..., 2); the one nearest ``near`` if not unique."""
@@ -312,12 +319,14 @@ def _conic_intersections(Q1, Q2):
 
 def _newton(prob, x, steps=30):
     for _ in range(steps):
-        dx = np.linalg.lstsq(prob.jacobian(x), -prob.residual(x), rcond=None)[0]
+        J, r = prob.newton_system(x)
+        dx = np.linalg.lstsq(J, -r, rcond=None)[0]
         x = x + dx
         if not np.all(np.isfinite(x)):
             return None
         if np.linalg.norm(dx) <= 1e-12 * (1 + np.linalg.norm(x)):
-            return x + np.linalg.lstsq(prob.jacobian(x), -prob.residual(x), rcond=None)[0]
+            J, r = prob.newton_system(x)
+            return x + np.linalg.lstsq(J, -r, rcond=None)[0]
     return x
 
 
