@@ -12,6 +12,7 @@ import contextlib
 import re
 import secrets
 import time
+import urllib.error
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable
@@ -174,7 +175,12 @@ def assert_no_cell_errors(nbp: NotebookPage) -> list[int]:
             nbp.page.locator(".jp-Notebook").first.click(position={"x": 5, "y": 5})
             nbp.page.keyboard.press("Control+s")
             last_press[0] = time.monotonic()
-        model = nbp.server.rest(f"{path}?content=1", timeout=30)
+        try:
+            model = nbp.server.rest(f"{path}?content=1", timeout=30)
+        except urllib.error.HTTPError as exc:      # read while a save was writing the file: jupyter_server
+            if exc.code not in (400, 500):         # then restores its atomic-write copy (a 500 seen once in
+                raise                              # CI, the notebook left as .invalid): poll again
+            return None
         if model["last_modified"] == before:
             return None
         code = [c for c in model["content"]["cells"] if c["cell_type"] == "code"]
